@@ -11,7 +11,8 @@ In one run it prints
   shape position {x_i − g_i(t), p(t)}, ``nroots`` of p at 50 digits, back-substitution x_i = g_i(t_k)); the
   SymPy route runs in a subprocess with a deadline and is reported as "did not finish in X s" if it does not;
   both root sets are counted and their residuals checked, and the ratio is printed;
-* the P3P template solver (:func:`symnum.polys.compile_solver`) per instance on a batch of ``--batch``;
+* the P3P template solver (:func:`symnum.polys.compile_solver`) per instance on a batch of ``--batch``,
+  with the symbolic Schur complement (compiled M_{x_i}, the default) and with per-instance solves with D;
 
 then says which targets are met: every Table 1.1 row under 1 s, katsura-5 complete in under 0.5 s, at least
 10× faster than SymPy on every system SymPy finishes.
@@ -37,6 +38,7 @@ import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
+from _timing import median_time  # noqa: E402  (benchmarks/ is on sys.path when a script runs)
 
 PAPER = Path(__file__).resolve().parents[1] / "papers" / "bondyfalat2000"
 SEPARATOR = [1, 3, -2, 5, 7, -4, 6, 11]  # coefficients of t = Σ c_i x_i (generic: separates the roots)
@@ -60,7 +62,14 @@ def check_printed(printed):
         assert name == "s455" or checks[f"N_{name}"] == n_rows, name
 
 
+def _timed_row(item, name, seed):
+    cpu = time.process_time()
+    run = item.run_row(name, seed)
+    return {**run, "cpu": time.process_time() - cpu}
+
+
 def bench_table(repeat):
+    """Median wall T (and CPU) seconds per Table 1.1 row; returns the slowest wall and CPU medians."""
     item = table_item()
     check_printed(item.PRINTED)
     item.run_row("s44", 0)  # warm-up: imports, sympy caches
@@ -68,20 +77,21 @@ def bench_table(repeat):
         f"Table 1.1 (Alg. 4 to 1e-4; median over {repeat} instance seeds; thesis: Dec Alpha, C++, GMRES+ILU)"
     )
     print(
-        f"{'row':8} {'N':>6} {'D':>5} {'k med':>6} {'k thesis':>8} {'T ours (s)':>11} {'T thesis (s)':>12} "
-        f"{'thesis/ours':>11}"
+        f"{'row':8} {'N':>6} {'D':>5} {'k med':>6} {'k thesis':>8} {'T ours (s)':>11} {'CPU (s)':>8} "
+        f"{'T thesis (s)':>12} {'thesis/ours':>11}"
     )
-    worst = 0.0
+    worst, worst_cpu = 0.0, 0.0
     for name, printed in item.PRINTED.items():
-        runs = [item.run_row(name, seed) for seed in range(repeat)]
+        runs = [_timed_row(item, name, seed) for seed in range(repeat)]
         t = statistics.median(r["T"] for r in runs)
+        cpu = statistics.median(r["cpu"] for r in runs)
         k = statistics.median(r["k"] for r in runs)
-        worst = max(worst, t)
+        worst, worst_cpu = max(worst, t), max(worst_cpu, cpu)
         print(
-            f"{name:8} {runs[0]['N']:6d} {runs[0]['D']:5d} {k:6.0f} {printed[4]:8d} {t:11.4f} "
+            f"{name:8} {runs[0]['N']:6d} {runs[0]['D']:5d} {k:6.0f} {printed[4]:8d} {t:11.4f} {cpu:8.4f} "
             f"{printed[5]:12.3f} {printed[5] / t:10.0f}x"
         )
-    return worst
+    return worst, worst_cpu
 
 
 SYMPY_WORKER = r"""
@@ -94,7 +104,7 @@ from symnum.polys import _core
 name, n, coeffs = sys.argv[1], int(sys.argv[2]), json.loads(sys.argv[3])
 system, gens = getattr(systems, name)(n)
 t = sp.Dummy("t")
-start = time.perf_counter()
+start, cpu = time.perf_counter(), time.process_time()
 basis = sp.groebner([*system, t - sum(c * g for c, g in zip(coeffs, gens))], *gens, t, order="grevlex")
 lex = basis.fglm("lex").exprs
 # Shape position: one univariate p(t), and c_i x_i - h_i(t) for every i.
@@ -111,11 +121,11 @@ ts = sp.Poly(univariate[0], t).nroots(n=50, maxsteps=500)
 g_funcs = [sp.lambdify(t, g_of[x], "mpmath") for x in gens]
 with mpmath.workdps(50):  # g_i has degree up to δ − 1: evaluate with digits to spare
     roots = [[complex(gf(mpmath.mpmathify(tk))) for gf in g_funcs] for tk in ts]
-seconds = time.perf_counter() - start
+seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
 roots = np.array(roots, dtype=complex)
 ev = PolyEval(_core.terms(system, gens), len(gens))
 residual = float(ev.backward_error(roots).max())
-print(json.dumps({"seconds": seconds, "roots": len(roots), "residual": residual}))
+print(json.dumps({"seconds": seconds, "cpu": cpu, "roots": len(roots), "residual": residual}))
 """
 
 
@@ -136,68 +146,82 @@ def _nvars(name, n):
 
 
 def ours(name, n, repeat):
+    """Median wall and CPU seconds of solve_system over `repeat` seeds, and the last Solutions."""
     from symnum import polys
 
     system, gens = getattr(polys.systems, name)(n)
-    times, sol = [], None
+    times, cpus, sol = [], [], None
     for seed in range(repeat):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         sol = polys.solve_system(system, gens, rng=seed)
         times.append(time.perf_counter() - start)
-    return statistics.median(times), sol
+        cpus.append(time.process_time() - cpu)
+    return statistics.median(times), statistics.median(cpus), sol
 
 
 def bench_complete(repeat, timeout):
+    """Wall and CPU seconds of ours and of the SymPy route. Both are single-threaded, so the CPU-time ratio
+    is what an idle machine would show; the wall-time ratio moves with the load of a shared machine
+    (memory-bound dense linear algebra suffers more from it than SymPy's pointer-chasing)."""
     print(
         "\nComplete solving (ours: median of repeats; SymPy: grevlex + FGLM lex + nroots, "
-        f"deadline {timeout:g} s)"
+        f"deadline {timeout:g} s); wall / CPU seconds"
     )
     print(
-        f"{'system':10} {'ours (s)':>9} {'roots':>5} {'max res':>8} {'SymPy (s)':>10} {'roots':>5} "
-        f"{'max res':>8} {'SymPy/ours':>10}"
+        f"{'system':10} {'ours wall':>9} {'cpu':>6} {'roots':>5} {'max res':>8} {'SymPy wall':>10} "
+        f"{'cpu':>7} {'roots':>5} {'max res':>8} {'ratio wall':>10} {'cpu':>5}"
     )
     results = {}
-    for name, n, reps in (("katsura", 5, repeat), ("cyclic", 5, 1)):
-        t_ours, sol = ours(name, n, reps)
+    for name, n in (("katsura", 5), ("cyclic", 5)):
+        t_ours, c_ours, sol = ours(name, n, repeat)
         sy = sympy_route(name, n, timeout)
         label = f"{name}-{n}"
-        ours_txt = f"{t_ours:9.3f} {len(sol):5d} {sol.residuals.max():8.1e}"
+        ours_txt = f"{t_ours:9.3f} {c_ours:6.3f} {len(sol):5d} {sol.residuals.max():8.1e}"
         if sy is None:
             print(f"{label:10} {ours_txt} {'did not finish in ' + str(timeout) + ' s':>37}")
         elif "error" in sy:
             print(f"{label:10} {ours_txt}   SymPy route failed: {sy['error']}")
         else:
             print(
-                f"{label:10} {ours_txt} {sy['seconds']:10.2f} {sy['roots']:5d} {sy['residual']:8.1e} "
-                f"{sy['seconds'] / t_ours:9.0f}x"
+                f"{label:10} {ours_txt} {sy['seconds']:10.2f} {sy['cpu']:7.2f} {sy['roots']:5d} "
+                f"{sy['residual']:8.1e} {sy['seconds'] / t_ours:9.1f}x {sy['cpu'] / c_ours:4.1f}x"
             )
-        note = "" if reps > 1 else "  (one run: each takes tens of seconds)"
-        if note:
-            print(f"{'':10}{note}")
-        results[label] = (t_ours, sy)
+        results[label] = (t_ours, c_ours, sy)
     return results
 
 
 def bench_template(batch, repeat):
+    """P3P through the template, per instance: the symbolic Schur complement (compiled M_{x_i}) against
+    the per-instance batched 27×27 solves with D (``symbolic=False``, the previous route)."""
     from symnum import polys
 
     system, gens = polys.systems.p3p()
-    start = time.perf_counter()
-    template = polys.compile_solver(system, gens, polys.systems.P3P_PARAMS)
-    compile_s = time.perf_counter() - start
     rng = np.random.default_rng(0)
     values = np.column_stack([np.cos(rng.uniform(0.3, 1.2, (batch, 3))), rng.uniform(0.8, 2.0, (batch, 3))])
-    template(values[:1000])  # warm-up
-    times, out = [], None
-    for _ in range(repeat):
+    per_instance = {}
+    for symbolic in (False, True):
         start = time.perf_counter()
-        out = template(values)
-        times.append(time.perf_counter() - start)
-    t = statistics.median(times)
+        template = polys.compile_solver(system, gens, polys.systems.P3P_PARAMS, symbolic=symbolic)
+        compile_s = time.perf_counter() - start
+        template(values[:1000])  # warm-up
+        out = None
+
+        def run(template=template):
+            nonlocal out
+            out = template(values)
+
+        t = median_time(run, repeat)
+        m = median_time(lambda template=template: template.multiplication_matrices(values[:10000]), repeat)
+        per_instance[symbolic] = (t / batch * 1e6, m / 10000 * 1e6)
+        print(
+            f"\nP3P template ({template}): compiled in {compile_s:.2f} s; batch {batch}: {t:.2f} s "
+            f"(median of {repeat}) = {t / batch * 1e6:.1f} µs per instance, of which M_(x_i): "
+            f"{m / 10000 * 1e6:.1f} µs; {out.mask.mean():.4%} of the roots certified (residual ≤ 1e-10)"
+        )
+    (before, mb), (after, ma) = per_instance[False], per_instance[True]
     print(
-        f"\nP3P template ({template}): compiled in {compile_s:.2f} s; batch {batch}: {t:.2f} s "
-        f"(median of {repeat}) = {t / batch * 1e6:.1f} µs per instance; {out.mask.mean():.4%} of the roots "
-        "certified (residual ≤ 1e-10)"
+        f"  symbolic Schur complement vs batched D solves: {before / after:.1f}x per instance, "
+        f"{mb / ma:.1f}x on the multiplication matrices"
     )
 
 
@@ -211,20 +235,25 @@ def main(argv=None):
         f"BLAS threads: OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}; "
         f"python {sys.version.split()[0]}"
     )
-    worst = bench_table(args.repeat)
+    worst, worst_cpu = bench_table(args.repeat)
     complete = bench_complete(args.repeat, args.sympy_timeout)
     bench_template(args.batch, max(1, min(args.repeat, 3)))
     print("\nTargets")
-    print(f"  every Table 1.1 row under 1 s: {'met' if worst < 1 else 'NOT met'} (slowest {worst:.3f} s)")
+    print(
+        f"  every Table 1.1 row under 1 s: {'met' if worst < 1 else 'NOT met'} (slowest {worst:.3f} s wall; "
+        f"{worst_cpu:.3f} s CPU)"
+    )
     k5 = complete["katsura-5"][0]
     print(f"  katsura-5 complete under 0.5 s: {'met' if k5 < 0.5 else 'NOT met'} ({k5:.3f} s)")
-    for label, (t_ours, sy) in complete.items():
+    for label, (t_ours, c_ours, sy) in complete.items():
         if sy is None or "error" in sy:
             print(f"  {label}: >= 10x faster than SymPy: SymPy did not finish, no ratio")
         else:
-            ratio = sy["seconds"] / t_ours
+            wall, cpu = sy["seconds"] / t_ours, sy["cpu"] / c_ours
+            verdict = lambda r: "met" if r >= 10 else "NOT met"  # noqa: E731
             print(
-                f"  {label}: >= 10x faster than SymPy: {'met' if ratio >= 10 else 'NOT met'} ({ratio:.0f}x)"
+                f"  {label}: >= 10x faster than SymPy: wall {verdict(wall)} ({wall:.1f}x), "
+                f"CPU {verdict(cpu)} ({cpu:.1f}x)"
             )
 
 

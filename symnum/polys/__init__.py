@@ -1,6 +1,7 @@
 """symnum.polys: polynomial systems by matrix methods (Bondyfalat 2000, Part I ch. 1).
 
-Layers, low to high: ``_core`` (term dicts, monomials, number systems) → :mod:`.resultants` (Sylvester,
+Layers, low to high: ``_core`` (term dicts, monomials, number systems; coefficients may be expressions in
+parameters) and :mod:`.modular` (exact rank decisions mod a prime) → :mod:`.resultants` (Sylvester,
 Macaulay, Bézoutian matrices) → :mod:`.quotient` (multiplication matrices: Schur complement, Prop. 3;
 over-determined, Prop. 9) → :mod:`.solve` (eigenvectors of Mᵀ, Algs. 1–2, Newton polishing) and
 :mod:`.iterative` (power / inverse power, Algs. 3–4) → :mod:`.template` (a solver compiled once for a
@@ -16,7 +17,7 @@ Examples
 (8, True, True)
 """
 
-from . import systems
+from . import modular, systems
 from .iterative import IterationResult, inverse_power, power_iteration
 from .quotient import (
     OverdeterminedQuotient,
@@ -75,6 +76,7 @@ __all__ = [
     "macaulay_matrix",
     "multiples_matrix",
     "multiplication_matrix",
+    "modular",
     "multiplier_sets",
     "newton_polish",
     "normal_set",

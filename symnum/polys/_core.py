@@ -7,6 +7,7 @@ arithmetic on them; only the final assembly (:func:`assemble`) and the linear al
 the number type.
 """
 
+import functools
 from itertools import combinations_with_replacement
 
 import mpmath
@@ -43,7 +44,7 @@ def _coefficient(c):
     raise TypeError(f"coefficient {c} is not a number")
 
 
-def terms(polys, gens):
+def terms(polys, gens, params=None):
     """Each polynomial as a dict ``{exponent tuple: coefficient}`` in the variables `gens`.
 
     Parameters
@@ -51,14 +52,21 @@ def terms(polys, gens):
     polys : sequence of sympy.Expr, sympy.Poly or dict
         Dicts map exponent tuples to numbers and are taken as they are. Text is refused.
     gens : sequence of sympy.Symbol
+    params : sequence of sympy.Symbol, optional
+        Symbols that coefficients may contain (a parametric family): such coefficients stay sympy
+        expressions (kind ``"symbolic"``). Without `params` every coefficient must be a number.
 
     Examples
     --------
-    >>> x, y = sp.symbols("x y")
+    >>> x, y, a = sp.symbols("x y a")
     >>> terms([x**2 - y / 2], [x, y])
     [{(2, 0): 1, (0, 1): -1/2}]
+    >>> terms([a * x**2 - 2 * a * y + 1], [x, y], params=[a])
+    [{(2, 0): a, (0, 1): -2*a, (0, 0): 1}]
     """
     gens = as_gens(gens)
+    if params is not None:
+        return _symbolic_terms(polys, gens, tuple(params))
     out = []
     for f in polys:
         if isinstance(f, str):
@@ -75,10 +83,40 @@ def terms(polys, gens):
     return out
 
 
+def _symbolic_terms(polys, gens, params):
+    """:func:`terms` with coefficients that are sympy expressions in `params` (numbers stay numbers)."""
+    if not all(isinstance(s, sp.Symbol) for s in params):
+        raise TypeError("params must be sympy Symbols")
+    allowed = set(params)
+    out = []
+    for k, f in enumerate(polys):
+        if isinstance(f, str):
+            raise TypeError("polynomials must be sympy expressions, Polys or dicts, not text")
+        if isinstance(f, dict):
+            pairs = f.items()
+        else:
+            expr = f.as_expr() if isinstance(f, sp.Poly) else as_sympy(f)
+            pairs = sp.Poly(sp.expand(expr), *gens).terms()
+        d = {}
+        for m, c in pairs:
+            c = as_sympy(c)
+            stray = c.free_symbols - allowed
+            if stray:
+                raise ValueError(
+                    f"polynomial {k}: coefficient {c} has symbols {sorted(map(str, stray))} "
+                    "that are neither gens nor params"
+                )
+            d[tuple(int(e) for e in m)] = c if c.free_symbols else _coefficient(c)
+        out.append({m: c for m, c in d.items() if c != 0})
+    return out
+
+
 def kind_of(polys_terms):
-    """``"exact"`` when every coefficient is rational, ``"mpmath"`` when one is an mpmath number, else
-    float."""
+    """``"exact"`` when every coefficient is rational, ``"mpmath"`` when one is an mpmath number,
+    ``"symbolic"`` when one is an expression in parameters, else float."""
     values = [c for t in polys_terms for c in t.values()]
+    if any(isinstance(c, sp.Basic) and c.free_symbols for c in values):
+        return "symbolic"
     if any(isinstance(c, (mpmath.mpf, mpmath.mpc)) for c in values):
         return "mpmath"
     if all(isinstance(c, sp.Rational) for c in values):
@@ -100,8 +138,14 @@ def monomials(n, nu, exact_degree=False):
     >>> monomials(2, 2)
     [(0, 0), (0, 1), (1, 0), (0, 2), (1, 1), (2, 0)]
     """
+    return list(_monomials(n, nu, exact_degree))
+
+
+@functools.lru_cache(maxsize=256)
+def _monomials(n, nu, exact_degree):
+    # cached: the null-space route asks for the same sets at every degree it tries
     if nu < 0:
-        return []
+        return ()
     degrees = [nu] if exact_degree else range(nu + 1)
     out = []
     for d in degrees:
@@ -112,7 +156,7 @@ def monomials(n, nu, exact_degree=False):
                 e[i] += 1
             block.append(tuple(e))
         out += sorted(block)
-    return out
+    return tuple(out)
 
 
 def monomial_expr(e, gens):
@@ -233,7 +277,7 @@ def multiples(t, cols, rows, kind, fmt):
 
 def default_format(kind, size):
     """The format ``"auto"`` picks: exact matrices stay exact while small, large float ones go sparse."""
-    if kind == "exact" and size <= 400:
+    if kind == "symbolic" or (kind == "exact" and size <= 400):
         return "sympy"
     if kind == "mpmath":
         return "mpmath"

@@ -22,9 +22,10 @@ def is_mpmath(m):
 def solve(a, b):
     """a⁻¹ b by a solve (never by forming the inverse): exact LU, mpmath LU, dense LU or sparse ``splu``."""
     if is_exact(a):
-        # DomainMatrix over QQ: fraction-free, much faster than Matrix.LUsolve.
-        sol = a.to_DM().to_field().lu_solve(b.to_DM().to_field())
-        return sol.to_Matrix()
+        # DomainMatrix over QQ (or the fraction field of the parameters): much faster than Matrix.LUsolve.
+        da, db = a.to_DM(), b.to_DM()
+        da, db = da.unify(db)
+        return da.to_field().lu_solve(db.to_field()).to_Matrix()
     if is_mpmath(a):
         cols = [mpmath.lu_solve(a, b[:, j]) for j in range(b.cols)]
         return mpmath.matrix([[c[i] for c in cols] for i in range(a.rows)])

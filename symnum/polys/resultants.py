@@ -31,7 +31,7 @@ class MacaulayMatrix:
     degrees : tuple of int
         (d_0, d_1, ..., d_n).
     gens : tuple of sympy.Symbol
-    kind : {"exact", "float", "mpmath"}
+    kind : {"exact", "float", "mpmath", "symbolic"}
     """
 
     matrix: object
@@ -172,7 +172,7 @@ def multiplier_sets(degrees, nu):
     return sets
 
 
-def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None):
+def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None, params=None):
     """The Macaulay matrix S of (f_0, f_1..f_n) (Bondyfalat 2000, §1.2.3, Def. 3 and Prop. 3).
 
     Parameters
@@ -187,6 +187,9 @@ def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None):
         ``auto``: exact sympy Matrix for small rational input, numpy when small, scipy CSR when large.
     rng : seed or numpy Generator, optional
         For the random f_0.
+    params : sequence of sympy Symbols, optional
+        Parameters the coefficients may contain (a parametric family, as in :func:`compile_solver`); the
+        matrix is then a sympy Matrix of expressions in them (kind ``"symbolic"``).
 
     Returns
     -------
@@ -205,6 +208,13 @@ def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None):
     (3, 10, 4, [1, y, x, x*y])
     >>> abs(S.matrix.det())  # 16/9 in the thesis's order (Example 1)
     16/9
+
+    With a parameter in the coefficients (symbolic once):
+
+    >>> t = sp.Symbol("t")
+    >>> P = macaulay_matrix([x**2 - t, y**2 - 2*t*x], [x, y], f0=x, params=[t])
+    >>> P.kind, P.size, P.matrix.free_symbols == {t}
+    ('symbolic', 10, True)
     """
     gens = _core.as_gens(gens)
     if len(polys) != len(gens):
@@ -212,9 +222,9 @@ def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None):
             f"a square system needs n polynomials in n variables, got {len(polys)} and {len(gens)}"
         )
     if f0 is None:
-        kind0 = _core.kind_of(_core.terms(polys, gens))
-        f0 = _core.random_linear_form(gens, rng, "exact" if kind0 == "exact" else "float")
-    t = _core.terms([f0, *polys], gens)
+        kind0 = _core.kind_of(_core.terms(polys, gens, params))
+        f0 = _core.random_linear_form(gens, rng, "float" if kind0 in ("float", "mpmath") else "exact")
+    t = _core.terms([f0, *polys], gens, params)
     degrees = tuple(_core.degree(p) for p in t)
     if min(degrees[1:]) < 1 or degrees[0] < 0:
         raise ValueError("f_1..f_n must be non-constant and f_0 nonzero")
@@ -230,8 +240,10 @@ def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None):
         )  # pragma: no cover
     kind = _core.kind_of(t)
     fmt = _core.default_format(kind, len(rows)) if format == "auto" else format
-    if fmt == "sympy" and kind != "exact":
-        raise ValueError("format='sympy' needs rational coefficients")
+    if fmt == "sympy" and kind not in ("exact", "symbolic"):
+        raise ValueError("format='sympy' needs rational (or symbolic) coefficients")
+    if kind == "symbolic" and fmt != "sympy":
+        raise ValueError(f"symbolic coefficients need format='sympy' (or 'auto'), got {format!r}")
     matrix = _core.multiples(t, cols, rows, kind, fmt)
     return MacaulayMatrix(matrix, rows, cols, sets, nu, degrees, gens, kind, t)
 

@@ -5,9 +5,11 @@ Two routes build the operators M_{x_i} on a quotient basis:
 * ``"macaulay"``: the thesis's route, Schur complements M = A − B D⁻¹ C of the square Macaulay matrix
   (Prop. 3). D does not depend on f_0, so one factorisation of D gives M_{x_i} for every variable and
   M_{f0} = u_0 I + Σ u_i M_{x_i} for any linear form. It needs no roots at infinity.
-* ``"nullspace"``: the numerical null space of a Macaulay matrix of multiples at a degree high enough,
-  a normal set by QR with column pivoting and shift-invariance; it works with roots at infinity (eco,
-  cyclic, noon) and is the route of §1.4 (over-determined systems).
+* ``"nullspace"``: the null space of a Macaulay matrix of multiples at a degree high enough, a normal set
+  by QR with column pivoting and shift-invariance; it works with roots at infinity (eco, cyclic, noon) and
+  is the route of §1.4 (over-determined systems). For rational coefficients the degree and every rank are
+  decided exactly, modulo a prime (:mod:`.modular`), on the multiples that the Koszul criterion keeps; the
+  float null space is then computed once, at the chosen degree.
 
 Then the eigenvectors of M_{f0}ᵀ for a random linear form f_0 are the evaluation vectors (Theorem 1); the
 coordinates come from Rayleigh quotients with the M_{x_i}; Newton's method polishes them (float64, or mpmath
@@ -22,6 +24,7 @@ import mpmath
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sps
+import scipy.sparse.linalg  # noqa: F401  (sps.linalg)
 import sympy as sp
 
 from . import _core, _linalg
@@ -366,13 +369,20 @@ def _rank(s, tol):
     return int(np.sum(s > tol * s[0])) if len(s) and s[0] > 0 else 0
 
 
-def nullspace_quotient(polys, gens, *, max_degree=None, max_size=4000, tol=1e-9):
+def nullspace_quotient(polys, gens, *, max_degree=None, max_size=4000, tol=1e-9, exact=None):
     """Quotient from the null space of a Macaulay matrix of multiples (spec §2.8 [R] step 4, generalised).
 
     At degree d, N = left null space of [x^α f_i]; r_k = rank of N on the monomials of degree ≤ k. When
     r_k = r_{k+1} (the "gap": roots at infinity live in higher degrees only) the evaluation vectors of the
     δ = r_k affine roots, restricted to degree ≤ k+1, span the column space Z; a normal set B ⊂ degree ≤ k
     comes from QR with column pivoting and M_{x_i}ᵀ = Z[x_i B] Z[B]⁻¹ (shift invariance).
+
+    The rank decisions are exact for rational coefficients (``exact=None`` or True): one elimination mod a
+    prime of the transposed matrix (multiples kept by the Koszul criterion, :func:`koszul_columns`;
+    monomials in decreasing degree) gives every r_k at once (r_k = number of non-pivot monomials of degree
+    ≤ k) and an invertible square block; the float null space is computed only at the degree where the gap
+    appears, by one sparse LU on that block (or, when it is inaccurate, a QR). Float coefficients (or
+    ``exact=False``) decide ranks by SVD with threshold `tol`.
 
     Raises
     ------
@@ -382,11 +392,11 @@ def nullspace_quotient(polys, gens, *, max_degree=None, max_size=4000, tol=1e-9)
     InconsistentSystemError
         When the monomial 1 is in the column space (1 ∈ I) at some degree.
     """
-    from .quotient import multiples_matrix
-
     gens = _core.as_gens(gens)
     t = _core.terms(polys, gens)
     n = len(gens)
+    if exact is None:
+        exact = _core.kind_of(t) == "exact"
     degs = sorted((_core.degree(p) for p in t), reverse=True)
     d = max(degs[0] + 1, sum(x - 1 for x in degs[:n]) + 1 if len(degs) >= n else degs[0] + 1)
     last_profile = None
@@ -394,30 +404,151 @@ def nullspace_quotient(polys, gens, *, max_degree=None, max_size=4000, tol=1e-9)
     while d <= max_degree:
         if len(_core.monomials(n, d)) > max_size:
             break
-        mat, rows, _ = multiples_matrix(t, gens, d)
-        mat = np.asarray(mat, dtype=complex if np.iscomplexobj(mat) else float)
-        mat = mat / np.maximum(np.linalg.norm(mat, axis=0), 1e-300)
-        u, s, _ = np.linalg.svd(mat, full_matrices=mat.shape[1] < mat.shape[0])  # U is N × N either way
-        s_full = np.concatenate([s, np.zeros(mat.shape[0] - len(s))])
-        null = u[:, _rank(s_full, tol) :]
-        if null.shape[1] == 0:
+        step = _exact_profile(t, n, d) if exact else _svd_profile(t, gens, d, tol)
+        rows, profile = step[0], step[1]
+        if profile[-1] == 0:
             raise InconsistentSystemError(
                 f"the multiples of degree {d} span every monomial: 1 lies in the ideal"
             )
-        degrees = np.array([sum(m) for m in rows])
-        profile = [_rank(np.linalg.svd(null[degrees <= k], compute_uv=False), tol) for k in range(d + 1)]
-        # The monomial 1 sees no functional of the (orthonormal) null basis: 1 ∈ I.
-        if profile[0] == 0 or np.linalg.norm(null[degrees == 0]) < 1e-12:
+        if profile[0] == 0:
             raise InconsistentSystemError(f"at degree {d} the monomial 1 is in the ideal: no affine root")
         for k in range(d - 1):
             if profile[k] == profile[k + 1]:
-                return _shift_quotient(null, rows, degrees, k, profile[k], n, d)
+                null = step[2]() if exact else step[2]
+                return _shift_quotient(null, rows, np.array([sum(m) for m in rows]), k, profile[k], n, d)
         last_profile = profile
         d += 1
     raise PositiveDimensionalError(
         "the null space of the Macaulay matrix keeps growing with the degree and no rank gap appears "
         f"up to degree {d - 1} (rank profile {last_profile}): the solution set is positive-dimensional"
     )
+
+
+def _svd_profile(t, gens, d, tol):
+    """Rows, rank profile r_0..r_d and the (orthonormal) left null space, by SVD."""
+    from .quotient import multiples_matrix
+
+    mat, rows, _ = multiples_matrix(t, gens, d)
+    mat = np.asarray(mat, dtype=complex if np.iscomplexobj(mat) else float)
+    mat = mat / np.maximum(np.linalg.norm(mat, axis=0), 1e-300)
+    u, s, _ = np.linalg.svd(mat, full_matrices=mat.shape[1] < mat.shape[0])  # U is N × N either way
+    s_full = np.concatenate([s, np.zeros(mat.shape[0] - len(s))])
+    null = u[:, _rank(s_full, tol) :]
+    degrees = np.array([sum(m) for m in rows])
+    profile = [_rank(np.linalg.svd(null[degrees <= k], compute_uv=False), tol) for k in range(d + 1)]
+    if null.shape[1] and np.linalg.norm(null[degrees == 0]) < 1e-12:
+        profile[0] = 0  # the monomial 1 sees no functional of the null basis: 1 ∈ I
+    return rows, profile, null
+
+
+def _exact_profile(t, n, d):
+    """Rows, exact rank profile r_0..r_d (mod a prime) and a function computing the float null space.
+
+    Mᵀ (multiples × monomials, monomials in decreasing degree) is eliminated mod p: its pivot monomials
+    are the lexicographically first independent ones, so rank M[deg > k] = #pivots of degree > k and
+    r_k = N_k − rank M + rank M[deg > k] = #free monomials of degree ≤ k. The float null space comes from
+    one sparse LU on the exact pivots (:func:`_null_by_lu`) or, when that is inaccurate, a QR
+    (:func:`_null_by_qr`).
+    """
+    from . import modular
+
+    rows = _core.monomials(n, d)
+    cols = koszul_columns(t, n, d)
+    degrees = np.array([sum(m) for m in rows])
+    order = np.argsort(-degrees, kind="stable")
+    try:
+        residues = modular.multiples_mod_p(t, cols, rows, transpose=True, row_order=order)
+    except modular.NotModular:  # a denominator divisible by the prime: decide numerically instead
+        rows, profile, null = _svd_profile(t, _core_gens(n), d, 1e-9)
+        return rows, profile, lambda: null
+    piv_cols, piv_rows = modular.column_rank_profile(residues)
+    pivots = order[piv_cols]
+    free = np.setdiff1d(np.arange(len(rows)), pivots)
+    profile = np.cumsum(np.bincount(degrees[free], minlength=d + 1)).tolist()
+
+    def null_space():
+        mat = _core.multiples(t, cols, rows, "float", "sparse").tocsc()
+        mat = mat @ sps.diags(1.0 / np.maximum(sps.linalg.norm(mat, axis=0), 1e-300))
+        null = _null_by_lu(mat, piv_rows, pivots, free)
+        if null is None:
+            null = _null_by_qr(mat, len(piv_rows))
+        return null
+
+    return rows, profile, null_space
+
+
+def _null_by_lu(mat, piv_rows, pivots, free, tol=1e-12):
+    """Left null space Λ[free] = I, Λ[pivots] = −Mᵀ[R, P]⁻¹ Mᵀ[R, free] by one sparse LU (Mᵀ[R, P] is
+    invertible mod p, hence over Q); None when its relative residual ‖Mᵀ Λ‖ / ‖Λ‖ exceeds `tol` (the
+    exact pivots can be badly conditioned in floats)."""
+    mt = mat.T.tocsr()[piv_rows]
+    try:
+        sol = sps.linalg.splu(mt[:, pivots].tocsc()).solve(mt[:, free].toarray())
+    except RuntimeError:
+        return None
+    null = np.zeros((mat.shape[0], len(free)), dtype=sol.dtype)
+    null[free] = np.eye(len(free))
+    null[pivots] = -sol
+    scale = np.abs(null).max()
+    if not np.isfinite(scale) or np.abs(mat.T @ null).max() > tol * scale:
+        return None
+    return null
+
+
+def _null_by_qr(mat, rank):
+    """Orthonormal left null space: col(M) = col(M G) for a random G with `rank` columns (with probability
+    1), M G has full column rank with about M's conditioning, so a Householder QR of it (no SVD of all of
+    M) spans col(M) by its first `rank` columns of Q, and the last N − rank ones span the null space."""
+    mixed = mat @ np.random.default_rng(0).standard_normal((mat.shape[1], rank))
+    qr, tau = sla.qr(mixed, mode="raw")[0]
+    tail = np.zeros((mat.shape[0], mat.shape[0] - rank), dtype=qr.dtype)
+    tail[rank:] = np.eye(tail.shape[1])
+    return _apply_q(qr, tau, tail)
+
+
+def _grevlex_key(e):
+    return (sum(e), tuple(-k for k in reversed(e)))
+
+
+def koszul_columns(t, n, d):
+    """Multiples x^α f_i of degree ≤ d without those that the trivial syzygies f_j f_i = f_i f_j make
+    redundant: x^α f_i is dropped when the grevlex leading monomial of some f_j, j < i, divides x^α (the
+    Koszul criterion of Faugère's F5). The span of the columns, hence every rank profile and the null
+    space, is unchanged: a dropped column is a combination of columns of smaller signature (f_j-multiples,
+    or f_i-multiples by smaller monomials), which are kept or dropped in turn.
+
+    Examples
+    --------
+    >>> t = [{(2, 0): 1, (0, 0): -1}, {(0, 2): 1, (0, 0): -4}]   # x² − 1, y² − 4
+    >>> [a for i, a in koszul_columns(t, 2, 4) if i == 1]  # (y² − 4)·x² is gone
+    [(0, 0), (0, 1), (1, 0), (0, 2), (1, 1)]
+    """
+    leads = np.array([max(p, key=_grevlex_key) for p in t], dtype=np.int64).reshape(len(t), n)
+    cols = []
+    for i, p in enumerate(t):
+        alphas = _core.monomials(n, d - _core.degree(p))
+        if not alphas:
+            continue
+        exps = np.array(alphas, dtype=np.int64).reshape(-1, n)
+        divisible = np.zeros(len(alphas), dtype=bool)
+        for j in range(i):
+            divisible |= np.all(exps >= leads[j], axis=1)
+        cols += [(i, a) for a, drop in zip(alphas, divisible, strict=True) if not drop]
+    return cols
+
+
+def _apply_q(qr, tau, c):
+    """Q @ c for Q given by Householder reflectors (LAPACK ``ormqr``/``unmqr``)."""
+    name = "unmqr" if np.iscomplexobj(qr) else "ormqr"
+    (func,) = sla.get_lapack_funcs((name,), (qr, c))
+    out, _, info = func("L", "N", qr, tau, c, lwork=max(1, c.shape[1]) * 64)
+    if info != 0:
+        raise IllPosedError(f"LAPACK {name} failed (info = {info})")
+    return out
+
+
+def _core_gens(n):
+    return tuple(sp.symbols(f"_z0:{n}"))
 
 
 def _shift_quotient(null, rows, degrees, k, delta, n, d):

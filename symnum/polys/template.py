@@ -1,12 +1,12 @@
 """A solver compiled once for a parametric family of square systems, run on whole batches.
 
 Symbolic once: the Macaulay matrix of (f_0, f_1..f_n) is built with coefficients that are expressions in the
-parameters; its sparsity, the E-sets, the blocks and the constant f_0-columns are fixed; the distinct
-coefficient expressions are compiled by :func:`symnum.kernels.compile`. Numeric many times: the batch of
-matrices is filled by one kernel call and a scatter, then a batched Schur complement M_{x_i} = A_i − B D⁻¹ C_i
-(``np.linalg.solve`` on stacks), a batched ``np.linalg.eig`` of M_{f0}ᵀ and a batched Newton step
-(Bondyfalat 2000, Prop. 3 and Alg. 2).
-"""
+parameters (:func:`symnum.polys.macaulay_matrix` with ``params``); its sparsity, the E-sets, the blocks and
+the constant f_0-columns are fixed. When it is cheap (D small, the result small), the Schur complements
+M_{x_i} = A_i − B D⁻¹ C_i themselves are computed once over the field Q(params) and compiled by
+:func:`symnum.kernels.compile`; otherwise the distinct coefficient expressions are compiled and each batch
+fills its matrices and solves with its D (``np.linalg.solve`` on stacks). Numeric many times: then a batched
+``np.linalg.eig`` of M_{f0}ᵀ and batched Newton steps (Bondyfalat 2000, Prop. 3 and Alg. 2)."""
 
 from dataclasses import dataclass, fields
 
@@ -17,7 +17,7 @@ from symnum import kernels
 from symnum._sympy import as_sympy
 
 from . import _core
-from .resultants import multiplier_sets
+from .resultants import macaulay_matrix
 
 
 @dataclass
@@ -40,42 +40,58 @@ class BatchSolutions:
 
 class SolverTemplate:
     """Built by :func:`compile_solver`; call it with parameter values (batch, p) or one array per
-    parameter."""
+    parameter.
 
-    def __init__(self, polys, gens, params, rng=None, newton=2, tol=1e-10):
+    Attributes
+    ----------
+    gens, params : tuple of sympy Symbols
+    macaulay : MacaulayMatrix
+        The symbolic Macaulay matrix of (f_0 = x_1, f_1..f_n) in the parameters, with its row labels
+        (``macaulay.rows``, x^{E_0} first), column labels (``macaulay.cols``, (i, α) for x^α f_i) and sets.
+    basis : list of tuple
+        x^{E_0}, the quotient basis (the first δ rows).
+    size, delta : int
+        N and δ.
+    coefficients : list of sympy expressions
+        The distinct coefficients of the f_i-columns; :attr:`fill` evaluates them, :attr:`positions` says
+        where each goes in S (row, column, coefficient number).
+    multiplication : list of sympy Matrix or None
+        M_{x_1}..M_{x_n} = A_i − B D⁻¹ C_i over Q(params) when the symbolic Schur complement was cheap
+        (``symbolic``); then :attr:`mult_kernel` evaluates all of them per instance and no linear system is
+        solved at run time.
+    form : numpy.ndarray
+        (u_0, u_1..u_n) of the linear form f_0 whose eigenvectors give the roots.
+    """
+
+    def __init__(self, polys, gens, params, rng=None, newton=2, tol=1e-10, symbolic="auto"):
         self.gens, self.params = tuple(gens), tuple(params)
         self.newton, self.tol = newton, tol
         n = len(gens)
-        polys = [sp.Poly(sp.expand(f), *gens) for f in polys]
+        polys = [sp.Poly(sp.expand(as_sympy(f)), *gens) for f in polys]
         self.degrees = tuple(p.total_degree() for p in polys)
-        nu = sum(d - 1 for d in self.degrees) + 1
-        sets = multiplier_sets((1, *self.degrees), nu)
-        self.basis = sets[0]
-        delta = len(self.basis)
-        cols = [(i, a) for i, e in enumerate(sets) for a in e]
-        shifted = [
-            _core.add_exp(a, tuple(self.degrees[i - 1] if k_ == i - 1 else 0 for k_ in range(n)))
-            for i, a in cols[delta:]
-        ]
-        rows = list(self.basis) + shifted
-        index = {m: k for k, m in enumerate(rows)}
-        coeff_exprs, positions = [], []  # f_i-columns: entry (row, col) = coefficient number k
-        key = {}
-        for j, (i, a) in enumerate(cols[delta:]):
-            for m, c in polys[i - 1].terms():
-                c = as_sympy(c)
-                k = key.setdefault(c, len(coeff_exprs))
-                if k == len(coeff_exprs):
-                    coeff_exprs.append(c)
-                positions.append((index[_core.add_exp(m, a)], delta + j, k))
-        self.size, self.delta = len(rows), delta
-        self.positions = np.array(positions, dtype=np.int64)
-        self.fill = kernels.compile(coeff_exprs, list(params))  # the compiled fill-in
-        self.cblocks = np.zeros((n, len(rows), delta))
+        self.macaulay = macaulay_matrix(polys, gens, f0=gens[0], params=params, format="sympy")
+        mac = self.macaulay
+        self.basis, self.size, self.delta = mac.basis, mac.size, mac.delta
+        delta = self.delta
+        key, self.coefficients, positions = {}, [], []  # f_i-columns: entry (row, col) = coefficient k
+        for (r, c), v in mac.matrix[:, delta:].todok().items():
+            k = key.setdefault(v, len(self.coefficients))
+            if k == len(self.coefficients):
+                self.coefficients.append(v)
+            positions.append((r, delta + c, k))
+        self.positions = np.array(sorted(positions), dtype=np.int64).reshape(-1, 3)
+        self.fill = kernels.compile(self.coefficients, list(params))  # the compiled fill-in
+        index = {m: k for k, m in enumerate(mac.rows)}
+        self.cblocks = np.zeros((n, self.size, delta))  # the f_0-columns of f_0 = x_i
         for i in range(n):
             ei = tuple(int(k_ == i) for k_ in range(n))
             for j, a in enumerate(self.basis):
                 self.cblocks[i, index[_core.add_exp(a, ei)], j] = 1.0
+        self.multiplication = self._symbolic_schur() if symbolic else None
+        if symbolic is True and self.multiplication is None:
+            raise ValueError("the symbolic Schur complement failed (D singular over Q(params)?)")
+        if self.multiplication is not None:
+            self.mult_kernel = kernels.compile(sp.Matrix.vstack(*self.multiplication), list(params))
         rng = np.random.default_rng(rng)
         # A real f_0 suffices for the eigenvectors (conjugate roots have conjugate, distinct f_0 values) and
         # keeps the batched eig real, several times cheaper than a complex one.
@@ -87,17 +103,48 @@ class SolverTemplate:
         self._term_degrees = [np.array([sum(m) for m in p.monoms()]) for p in polys]
         self.abs_coeffs = kernels.compile([c for cs in self._term_coeffs for c in cs], list(params))
 
+    def _symbolic_schur(self, max_unknowns=60, max_ops=200_000):
+        """M_{x_i} = A_i − B D⁻¹ C_i over the field Q(params) (Prop. 3), or None when it is not cheap:
+        D larger than `max_unknowns`, D singular over Q(params), or results beyond `max_ops` operations."""
+        from sympy.polys.matrices import DomainMatrix
+
+        d, size = self.delta, self.size
+        if size - d > max_unknowns:
+            return None
+        s = DomainMatrix.from_Matrix(self.macaulay.matrix)
+        field = s.domain.get_field()
+        s = s.convert_to(field)
+        rhs = DomainMatrix.from_Matrix(
+            sp.Matrix(np.concatenate(list(self.cblocks[:, d:]), axis=1).astype(int))
+        )
+        try:
+            sol = s[d:, d:].lu_solve(rhs.convert_to(field))  # D⁻¹ [C_1 … C_n], never D⁻¹ itself
+        except (ZeroDivisionError, ValueError, sp.polys.matrices.exceptions.DMError):
+            return None
+        b = s[:d, d:]
+        out = []
+        for i in range(len(self.gens)):
+            a = sp.Matrix(self.cblocks[i, :d].astype(int))
+            m = a - (b * sol[:, i * d : (i + 1) * d]).to_Matrix()
+            out.append(m)
+        if sum(sp.count_ops(m) for m in out) > max_ops:
+            return None
+        return out
+
     def __repr__(self):
+        route = "symbolic Schur complement" if self.multiplication is not None else "batched D solves"
         return (
             f"SolverTemplate({len(self.gens)} unknowns, {len(self.params)} parameters, Macaulay "
-            f"{self.size}×{self.size} → {self.delta}×{self.delta})"
+            f"{self.size}×{self.size} → {self.delta}×{self.delta}, {route})"
         )
 
     def matrices(self, values):
-        """The batch of Macaulay matrices S (batch, N, N) for parameter values (batch, p)."""
+        """The batch of Macaulay matrices S of (f_0 = x_1, f_1..f_n), shape (batch, N, N), for parameter
+        values (batch, p); rows and columns as :attr:`macaulay`."""
         values = self._values(values)
-        coeffs = self.fill(*values.T)
+        coeffs = np.asarray(self.fill(*values.T)).reshape(len(values), -1)
         s = np.zeros((len(values), self.size, self.size), dtype=coeffs.dtype)
+        s[:, :, : self.delta] = self.cblocks[0]
         r, c, k = self.positions.T
         s[:, r, c] = coeffs[:, k]
         return s
@@ -110,17 +157,29 @@ class SolverTemplate:
         names = [f.name for f in fields(BatchSolutions)]
         return BatchSolutions(*(np.concatenate([getattr(p, f) for p in parts]) for f in names))
 
-    def _solve(self, values):
+    def multiplication_matrices(self, values):
+        """M_{x_1}..M_{x_n} for a batch: array (batch, n, δ, δ). From the compiled symbolic Schur
+        complement when there is one, else by batched solves with D (non-finite where D is singular)."""
+        values = self._values(values)
+        n, d = len(self.gens), self.delta
+        if self.multiplication is not None:
+            with np.errstate(all="ignore"):
+                return self.mult_kernel(*values.T).reshape(len(values), n, d, d)
         s = self.matrices(values)
-        d = self.delta
         b, dd = s[:, :d, d:], s[:, d:, d:]
         rhs = np.concatenate(list(self.cblocks[:, d:, :]), axis=1)  # (N−δ, nδ), the same for every instance
         try:
             sol = np.linalg.solve(dd, np.broadcast_to(rhs, dd.shape[:1] + rhs.shape))
         except np.linalg.LinAlgError:
             sol = np.linalg.pinv(dd) @ rhs  # some instance has roots at infinity: its mask will say so
-        n = len(self.gens)
-        mult = [self.cblocks[i, :d] - b @ sol[:, :, i * d : (i + 1) * d] for i in range(n)]
+        return np.stack([self.cblocks[i, :d] - b @ sol[:, :, i * d : (i + 1) * d] for i in range(n)], axis=1)
+
+    def _solve(self, values):
+        d = self.delta
+        stack = self.multiplication_matrices(values)
+        finite = np.all(np.isfinite(stack), axis=(1, 2, 3))  # False where D is singular (roots at infinity)
+        stack[~finite] = 0.0
+        mult = list(np.moveaxis(stack, 1, 0))
         mg = self.form[0] * np.eye(d) + sum(u * m for u, m in zip(self.form[1:], mult, strict=True))
         _, vecs = np.linalg.eig(np.swapaxes(mg, 1, 2))
         roots = np.stack(
@@ -132,9 +191,8 @@ class SolverTemplate:
             axis=2,
         )
         roots = self._polish(roots, values)
-        return BatchSolutions(
-            roots, (res := self._residuals(roots, values)), np.isfinite(res) & (res <= self.tol)
-        )
+        res = self._residuals(roots, values)
+        return BatchSolutions(roots, res, np.isfinite(res) & (res <= self.tol) & finite[:, None])
 
     def _values(self, values):
         values = np.asarray(values, dtype=float)
@@ -167,7 +225,7 @@ class SolverTemplate:
             return np.max(f / np.stack(scale, axis=-1), axis=-1)
 
 
-def compile_solver(system, gens, params, *, rng=0, newton=2, tol=1e-10):
+def compile_solver(system, gens, params, *, rng=0, newton=2, tol=1e-10, symbolic="auto"):
     """Compile a batched solver for a square system whose coefficients depend on parameters.
 
     Parameters
@@ -177,6 +235,10 @@ def compile_solver(system, gens, params, *, rng=0, newton=2, tol=1e-10):
     rng : seed of the random linear form f_0 (fixed at compile time)
     newton : int
         Batched Newton steps after the eigen-solve.
+    symbolic : {"auto", True, False}
+        Compute the Schur complements M_{x_i} = A_i − B D⁻¹ C_i once over Q(params) and compile them
+        (``"auto"``: when D has at most 60 rows and the result stays small; True: always, or fail). Then an
+        instance costs one kernel evaluation and one δ×δ eig; otherwise each instance solves with its D.
 
     Returns
     -------
@@ -191,9 +253,11 @@ def compile_solver(system, gens, params, *, rng=0, newton=2, tol=1e-10):
     >>> polys, gens = systems.p3p()
     >>> template = compile_solver(polys, gens, systems.P3P_PARAMS)
     >>> template
-    SolverTemplate(3 unknowns, 6 parameters, Macaulay 35×35 → 8×8)
+    SolverTemplate(3 unknowns, 6 parameters, Macaulay 35×35 → 8×8, symbolic Schur complement)
+    >>> template.macaulay.cols[8], template.basis[:4]  # column x^α f_i as (i, α); x^{E_0}
+    ((1, (0, 0, 0)), [(0, 0, 0), (0, 0, 1), (0, 1, 0), (1, 0, 0)])
     >>> out = template(np.array([[0.5, 0.4, 0.3, 1.0, 1.1, 1.2]] * 3))
     >>> out.roots.shape, bool(out.mask.all())
     ((3, 8, 3), True)
     """
-    return SolverTemplate(system, gens, params, rng=rng, newton=newton, tol=tol)
+    return SolverTemplate(system, gens, params, rng=rng, newton=newton, tol=tol, symbolic=symbolic)

@@ -136,3 +136,20 @@ def test_bezoutian_eigenvalues_give_f0_at_roots():
     assert np.allclose(np.sort(vals.real), [-2, -1, 1, 2], atol=1e-8)
     b, _, _ = polys.bezoutian([1, x**2 + y**2 - 5, x * y - 2], [x, y])
     assert b.rank() == 4  # the size of the quotient
+
+
+def test_macaulay_matrix_with_parameters():
+    """Symbolic coefficients: S(params) substituted at a point is the numeric S (same labels)."""
+    a, b = sp.symbols("a b")
+    system = [x**2 + a * x * y - b, y**2 - 2 * b * x + a]
+    sym = polys.macaulay_matrix(system, [x, y], f0=x, params=[a, b])
+    point = {a: R(3, 7), b: R(-2, 5)}
+    num = polys.macaulay_matrix([f.subs(point) for f in system], [x, y], f0=x, format="sympy")
+    assert sym.kind == "symbolic" and sym.rows == num.rows and sym.cols == num.cols
+    assert sym.matrix.subs(point) == num.matrix
+    m = polys.multiplication_matrix(sym)  # Schur complement over Q(a, b)
+    assert (m.subs(point) - polys.multiplication_matrix(num)).applyfunc(sp.simplify) == sp.zeros(4, 4)
+    with pytest.raises(ValueError, match="neither gens nor params"):
+        polys.macaulay_matrix([x**2 - a, y**2 - b], [x, y], f0=x, params=[a])
+    with pytest.raises(ValueError, match="format='sympy'"):
+        polys.macaulay_matrix(system, [x, y], f0=x, params=[a, b], format="dense")
