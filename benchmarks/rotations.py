@@ -1,9 +1,11 @@
 """nD rotation decomposition: symnum (GA, batched Schur) against a per-matrix scipy.linalg.schur loop and
 the `clifford` package's invariant decomposition, on the same rotations (Richard 2011 Part I).
 
-Run: ``python benchmarks/rotations.py`` (``--count N`` to change the 10^4 Haar rotations per n).
-Prints time per rotation, worst and median reconstruction error ‖R − Π R_i‖_F, and speed ratios; then the
-worst error per method on the adversarial set (equal, isoclinic, right-isoclinic, close, near-π, π).
+Run: ``OPENBLAS_NUM_THREADS=1 python benchmarks/rotations.py`` (``--count N`` to change the 10^4 Haar
+rotations per n, ``--repeat`` the interleaved timing rounds). Prints time per rotation (best and median of
+the rounds), the speed-up over the scipy loop measured within each round (min and median), worst and
+median reconstruction error ‖R − Π R_i‖_F; then the worst error per method on the adversarial set
+(equal, isoclinic, right-isoclinic, close, near-π, π).
 clifford's invariant_decomposition works on multivectors one at a time: it runs on fewer rotations
 (``--clifford-count``, default 200) and its time per rotation is reported from those. It is not in the PyPI
 release of clifford (1.5.1), so with a PyPI install there is no external baseline for it, nor for the rotor
@@ -86,43 +88,70 @@ def timed(func, *args):
     return out, time.perf_counter() - start
 
 
+def interleaved(funcs, repeat):
+    """Times of ``repeat`` rounds, each calling every function once in turn, as ``{name: array}``.
+
+    Interleaving exposes every method to the same load of the shared machine; the per-round ratios
+    (baseline / ours in the same round) are what the speed-up claims quote.
+    """
+    times = {name: [] for name in funcs}
+    for _ in range(repeat):
+        for name, func in funcs.items():
+            times[name].append(timed(func)[1])
+    return {name: np.array(t) for name, t in times.items()}
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--count", type=int, default=10_000)
     parser.add_argument("--clifford-count", type=int, default=200)
     parser.add_argument("--dims", type=int, nargs="+", default=[4, 8, 12])
+    parser.add_argument("--repeat", type=int, default=7, help="interleaved timing rounds per n")
     args = parser.parse_args()
     rng = np.random.default_rng(0)
-    print(f"{'n':>3} {'method':<28} {'us/rotation':>12} {'worst err':>10} {'median err':>10} {'vs scipy':>9}")
+    print(
+        f"{args.count} Haar rotations per n, {args.repeat} interleaved rounds; us per rotation"
+        " (best, median); speed-up = scipy loop time / ours in the same round (min, median over the rounds)"
+        " and best loop time / best time (the timeit convention: the least disturbed rounds)"
+    )
+    print(
+        f"{'n':>3} {'method':<30} {'best us':>8} {'median us':>9} {'worst err':>10} {'median err':>10}"
+        f" {'speed-up min':>12} {'median':>7} {'best/best':>9}"
+    )
     for n in args.dims:
         r = random_rotations(n, args.count, rng)
-        res, t_loop = timed(scipy_loop, r)
-        err_loop = scipy_loop_error(r, res)
-        _, t_plain = timed(lambda x: [scipy.linalg.schur(m, output="real") for m in x], r)
-        rows = [("scipy.linalg.schur loop", t_loop, err_loop)]
+        err_loop = scipy_loop_error(r, scipy_loop(r))
+        errs = {"scipy.linalg.schur loop": err_loop}
+        funcs = {"scipy.linalg.schur loop": lambda r=r: scipy_loop(r)}
         for method in ("schur", "ga"):
-            d, t = timed(lambda x, m=method: decompose(x, m, beta=0), r)
-            rows.append(
-                (f"symnum {method}" + (" (batched)" if method == "schur" else " (beta=0)"), t, d.error)
-            )
+            name = f"symnum {method}" + (" (batched)" if method == "schur" else " (beta=0)")
+            errs[name] = decompose(r, method, beta=0).error
+            funcs[name] = lambda r=r, m=method: decompose(r, m, beta=0)
+        funcs["(schur only, no planes)"] = lambda r=r: [scipy.linalg.schur(m, output="real") for m in r]
+        times = interleaved(funcs, args.repeat)
         try:
             sub = r[: args.clifford_count]
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 err_c, t_c = timed(clifford_errors, sub)
-            rows.append((f"clifford invariant_decomp ({len(sub)})", t_c * len(r) / len(sub), err_c))
+            name = f"clifford invariant_decomp ({len(sub)})"
+            errs[name], times[name] = err_c, np.array([t_c * len(r) / len(sub)])
         except ImportError as exc:
             print(
                 f"{n:>3} clifford baseline unavailable ({exc}): invariant_decomposition is not in PyPI 1.5.1"
             )
         except Exception as exc:  # noqa: BLE001 - report, do not stop the benchmark
             print(f"{n:>3} clifford failed: {type(exc).__name__}: {exc}")
-        for name, t, err in rows:
+        loop = times["scipy.linalg.schur loop"]
+        for name, t in times.items():
             us = 1e6 * t / len(r)
+            err = errs.get(name)
+            cells = f"{np.max(err):10.1e} {np.median(err):10.1e}" if err is not None else " " * 21
+            ratio = loop / t if len(t) == len(loop) else loop.min() / t
             print(
-                f"{n:>3} {name:<28} {us:12.1f} {np.max(err):10.1e} {np.median(err):10.1e} {t_loop / t:8.1f}x"
+                f"{n:>3} {name:<30} {us.min():8.2f} {np.median(us):9.2f} {cells}"
+                f" {ratio.min():11.1f}x {np.median(ratio):6.1f}x {loop.min() / t.min():8.1f}x"
             )
-        print(f"{n:>3} {'(schur only, no planes)':<28} {1e6 * t_plain / len(r):12.1f}")
     print("\nadversarial set (200 of each kind per n): worst reconstruction error")
     for n in args.dims:
         adv = adversarial_rotations(n, 200, np.random.default_rng(n))

@@ -9,10 +9,11 @@
 - Rotor exponential and logarithm of any bivector (ch. 1 §1.2 Prop. 3, the invariant decomposition), exact,
   mpmath or float: :func:`bivector_split`, :func:`rotor_exp`, :func:`rotor_log`.
 - Baselines (ch. 1 §2): :mod:`symnum.rotations.baselines` (``aragon``, ``fontijne``, ``perwass``, ``dorst``,
-  ``kabsch``).
+  ``kabsch``, ``cheng1``, ``cheng2``).
 - The thesis's worked examples as data: :mod:`symnum.rotations.examples`.
 - Experiments (ch. 3): :mod:`symnum.rotations.experiments` (noise models, criteria, sweep tasks).
-- Generalized perpendicular bisector (ch. 3 §6): :mod:`symnum.rotations.bisector`.
+- Generalized perpendicular bisector (ch. 3 §6): :mod:`symnum.rotations.bisector` (membership, generalized
+  symmetry, ``SimplifiedBisector`` with its characteristic points, pencils and bands).
 
 Conventions: matrices hold the images of ``e_1..e_n`` as columns; a plane ``(u, v)`` with angle ``θ`` rotates
 ``u`` towards ``v`` (rotor ``cos(θ/2) − (u∧v) sin(θ/2)``, Richard 2011 §0).

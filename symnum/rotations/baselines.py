@@ -5,6 +5,8 @@
 - :func:`perwass`: the versor as a null vector of ``G_R(a) − G_L(b)`` (Perwass 2002, (1.24)–(1.27)).
 - :func:`dorst`: the versor from exact data by the binomial system (Dorst 2009, (1.28)).
 - :func:`kabsch`: the SVD (Watson's initialisation, Kabsch form), the least-squares rotation.
+- :func:`cheng1`, :func:`cheng2`: the two 3D clinical methods of Cheng (2000, 2004): swing and twist,
+  longitude and latitude changes.
 """
 
 from math import comb
@@ -214,3 +216,112 @@ def kabsch(x, y):
     u = u.copy()
     u[..., :, -1] *= d[..., None]
     return u @ vt
+
+
+def rodrigues(axis, angle):
+    """Rotation matrix of ``angle`` about the unit ``axis`` (Richard 2011 eq. 1.20, active), batched.
+
+    ``R(θ, n) = cos θ I + (1 − cos θ) n nᵀ + sin θ [ñ]``, ``[ñ] x = n × x``.
+
+    Examples
+    --------
+    >>> rodrigues([0, 0, 1], np.pi / 2).round(12) + 0.0
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    n = np.asarray(axis, float)
+    n = n / np.linalg.norm(n, axis=-1, keepdims=True)
+    c, s = np.cos(angle)[..., None, None], np.sin(angle)[..., None, None]
+    l1, l2, l3 = n[..., 0], n[..., 1], n[..., 2]
+    zero = np.zeros_like(l1)
+    cross = np.stack(
+        [np.stack([zero, -l3, l2], -1), np.stack([l3, zero, -l1], -1), np.stack([-l2, l1, zero], -1)], -2
+    )
+    return c * np.eye(3) + (1 - c) * n[..., :, None] * n[..., None, :] + s * cross
+
+
+def _signed_angle(u, v, axis):
+    """Angle from ``u`` to ``v`` about ``axis`` (right hand), from the dot and the triple product."""
+    return np.arctan2(np.sum(np.cross(u, v) * axis, -1), np.sum(u * v, -1))
+
+
+def cheng1(n1, n2, x1, x3):
+    """Cheng's first method (Cheng, Nicol, Paul 2000; Richard 2011 ch. 1 §2, spec §3.1): swing and twist.
+
+    A limb moves from the unit direction ``n1`` to ``n2``: a swing by ``θ = arccos(n1·n2)`` about
+    ``n = n1 × n2 / ‖n1 × n2‖``, then an axial rotation (twist) by ``φ`` about ``n2``. ``φ`` is the angle
+    from ``x2 = R(θ, n) x1`` (Rodrigues, eq. 1.20) to ``x3``, the images of a body axis ``x1 ⟂ n1``; the
+    thesis takes it from the dot product, here it is signed about ``n2`` (atan2 with the triple product).
+    3D only.
+
+    The thesis calls the two rotations independent "in the sense that they commute". With the axes fixed
+    they do not (``R(θ, n)`` and ``R(φ, n2)`` have different axes); what holds is
+    ``R(φ, n2) R(θ, n) = R(θ, n) R(φ, n1)``: the twist can be applied before the swing about the limb's
+    initial axis (ERRATA, "Cheng's commuting rotations").
+
+    Returns
+    -------
+    theta, axis, phi, matrix
+        ``matrix = R(φ, n2) R(θ, n)`` maps ``n1 → n2`` and ``x1 → x3``.
+
+    Examples
+    --------
+    >>> theta, axis, phi, m = cheng1([0, 0, 1.0], [1.0, 0, 0], [1.0, 0, 0], [0, 1.0, 0])
+    >>> np.degrees([theta, phi]).round(6), axis
+    (array([90., 90.]), array([0., 1., 0.]))
+    >>> bool(np.allclose(m @ [0, 0, 1], [1, 0, 0]) and np.allclose(m @ [1, 0, 0], [0, 1, 0]))
+    True
+    """
+    n1, n2, x1, x3 = (np.asarray(a, float) for a in (n1, n2, x1, x3))
+    cross = np.cross(n1, n2)
+    norm = np.linalg.norm(cross, axis=-1, keepdims=True)
+    if np.any(norm < 1e-12):
+        raise ValueError("cheng1: n1 and n2 are parallel, the swing axis n1 × n2 is undefined")
+    axis = cross / norm
+    theta = np.arccos(np.clip(np.sum(n1 * n2, -1), -1.0, 1.0))
+    swing = rodrigues(axis, theta)
+    x2 = (swing @ x1[..., None])[..., 0]
+    phi = _signed_angle(x2, x3, n2)
+    return theta, axis, phi, rodrigues(n2, phi) @ swing
+
+
+def cheng2(a, b):
+    """Cheng's second method (Cheng 2004; Richard 2011 ch. 1 §2, spec §3.2): spherical coordinates.
+
+    ``a = (cos β1, sin β1 cos α1, sin β1 sin α1)`` and ``b`` likewise: longitudes ``α_i`` about the X axis,
+    latitudes ``β_i`` (polar angle from X). The motion ``a → b`` is a longitude change ``α = α2 − α1``
+    (rotation about X) and a latitude change ``β = β2 − β1`` (rotation in the meridian plane, about
+    ``m(α) = (0, −sin α, cos α)``), in either order: ``R1`` (α then β, through
+    ``c = (cos β1, sin β1 cos α2, sin β1 sin α2)``) and ``R2`` (β then α, through
+    ``d = (cos β2, sin β2 cos α1, sin β2 sin α1)``). The two are the same rotation:
+    ``R_m(α2)(β) R_X(α) = R_X(α) R_m(α1)(β)``. 3D only.
+
+    Returns
+    -------
+    alpha, beta, r1, r2
+
+    Examples
+    --------
+    >>> a = np.array([np.cos(0.4), np.sin(0.4) * np.cos(0.3), np.sin(0.4) * np.sin(0.3)])
+    >>> b = np.array([np.cos(1.1), np.sin(1.1) * np.cos(1.0), np.sin(1.1) * np.sin(1.0)])
+    >>> alpha, beta, r1, r2 = cheng2(a, b)
+    >>> round(float(alpha), 6), round(float(beta), 6), bool(np.allclose(r1 @ a, b) and np.allclose(r1, r2))
+    (0.7, 0.7, True)
+    """
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    (alpha1, beta1), (alpha2, beta2) = _spherical(a), _spherical(b)
+    alpha, beta = alpha2 - alpha1, beta2 - beta1
+    x = np.broadcast_to([1.0, 0.0, 0.0], a.shape)
+
+    def meridian(lon):
+        return np.stack([np.zeros_like(lon), -np.sin(lon), np.cos(lon)], -1)
+
+    r1 = rodrigues(meridian(alpha2), beta) @ rodrigues(x, alpha)
+    r2 = rodrigues(x, alpha) @ rodrigues(meridian(alpha1), beta)
+    return alpha, beta, r1, r2
+
+
+def _spherical(v):
+    """Longitude about X and polar angle from X of unit vectors (Cheng 2004's coordinates)."""
+    return np.arctan2(v[..., 2], v[..., 1]), np.arccos(np.clip(v[..., 0], -1.0, 1.0))

@@ -7,6 +7,8 @@ from ``X`` (spec §10 [R]): the maximal distance to a square is at a corner, and
 replaces the minimal one, which removes the parabolic pieces of the generalized bisector.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 
 CORNERS = np.array([[-0.5, -0.5], [-0.5, 0.5], [0.5, -0.5], [0.5, 0.5]])
@@ -106,3 +108,250 @@ def reconstruct_2d(p1, p1_image, count=200, rng=None):
             theta = 2 * (target - phi)
             out.append((theta + np.pi) % (2 * np.pi) - np.pi)
     return np.array(out)
+
+
+# --- Pencils and bands (ch. 3 §6.1.1, Property 10–12, Lemma 2) -----------------------------------------
+def _convex_side(p1, p2):
+    """Half-planes ``A X ≤ h`` of ``C_1 = {X : max_f d(X, f) ≤ min_c d(X, c)}`` (f: corners of ``P1``,
+    c: corners of ``P2``), the convex region next to ``P1`` that (3.2) removes from the plane:
+    ``d(X, f)² ≤ d(X, c)² ⇔ 2 (c − f)·X ≤ |c|² − |f|²``."""
+    f = np.asarray(p1, float) + CORNERS
+    c = np.asarray(p2, float) + CORNERS
+    a = 2 * (c[None, :, :] - f[:, None, :]).reshape(-1, 2)
+    h = (np.sum(c * c, -1)[None, :] - np.sum(f * f, -1)[:, None]).reshape(-1)
+    keep = np.any(a != 0, axis=-1)  # a corner shared by touching pixels gives the empty condition 0 ≤ 0
+    return a[keep], h[keep]
+
+
+def _vertices(a, h, order):
+    """Vertices of ``{X : A X ≤ h}`` sorted by ``order · X``, with the indices of their active rows."""
+    pts = []
+    for i in range(len(a)):
+        for j in range(i + 1, len(a)):
+            m = np.array([a[i], a[j]])
+            if abs(np.linalg.det(m)) < 1e-12:
+                continue
+            x = np.linalg.solve(m, [h[i], h[j]])
+            if np.all(a @ x <= h + 1e-9) and not any(np.allclose(x, q, atol=1e-9) for q in pts):
+                pts.append(x)
+    pts = sorted(pts, key=lambda x: float(order @ x))
+    return np.array(pts).reshape(-1, 2)
+
+
+def _end_direction(a, h, vertex, away):
+    """Direction of the boundary half-line leaving ``vertex`` on the side of ``away``."""
+    best = None
+    for ai, hi in zip(a, h, strict=True):
+        if abs(ai @ vertex - hi) > 1e-9 * (1 + abs(hi)):
+            continue
+        d = np.array([-ai[1], ai[0]]) / np.linalg.norm(ai)
+        d = d if d @ away > 0 else -d
+        far = vertex + 1e3 * d
+        if np.all(a @ far <= h + 1e-6 * (1 + np.abs(h))) and (best is None or d @ away > best @ away):
+            best = d
+    return best
+
+
+@dataclass
+class Pencil:
+    """Pencil ``F_i``: the lines through ``point`` whose direction turns from ``start`` by up to ``turn``
+    radians (Richard 2011 ch. 3 §6.1.1: slopes between those of the two boundary pieces at ``P_i``).
+
+    Directions are angles of lines (mod π); ``start`` is the direction of ``D_i`` (``D_{i+1}`` for
+    ``i ≥ 5``) and ``start + turn`` that of the next piece.
+    """
+
+    index: int
+    point: np.ndarray
+    start: float
+    turn: float
+
+    def directions(self, count):
+        """``count`` line directions (radians) spread over the pencil."""
+        return self.start + np.linspace(0.0, 1.0, count) * self.turn
+
+    def lines(self, count):
+        """``count`` lines ``(a, b, c)`` of the pencil (``a x + b y + c = 0``, ``(a, b)`` a unit normal)."""
+        return _lines(self.point, self.directions(count))
+
+    def contains(self, line, atol=1e-9):
+        """Whether the line ``(a, b, c)`` goes through ``P_i`` with a direction in the pencil."""
+        a, b, c = _normalise(line)
+        on = abs(a * self.point[0] + b * self.point[1] + c) <= atol
+        return bool(on and _in_arc(np.arctan2(a, -b), self.start, self.turn, atol))
+
+    def image_radii(self, pixel):
+        """Inner and outer radii ``d_min(P_i, P), d_max(P_i, P)`` of the annulus (sector) centred at ``P_i``
+        that holds the images of ``pixel`` by the pencil's reflections (Fig. 3.9a)."""
+        return _pixel_distance_range(self.point, pixel)
+
+
+@dataclass
+class Band:
+    """``Band(P_i, P_j)``: the lines parallel to ``Δ_i ∋ P_i`` and ``Δ_j ∋ P_j`` between them, for the
+    directions ``Δ_i ∥ Δ_j`` that both pencils ``F_i`` and ``F_j`` hold (Richard 2011 ch. 3 §6.1.1).
+
+    ``arcs`` lists the common direction intervals ``(start, length)`` (radians, mod π).
+    """
+
+    i: int
+    j: int
+    p_i: np.ndarray
+    p_j: np.ndarray
+    arcs: list
+
+    def lines(self, count, rng):
+        """``count`` random lines of the band: a common direction, then an offset between ``P_i``, ``P_j``."""
+        k = rng.integers(len(self.arcs), size=count)
+        starts, lengths = np.array(self.arcs).T
+        phi = starts[k] + rng.uniform(0, 1, count) * lengths[k]
+        t = rng.uniform(0, 1, count)[:, None]
+        return _lines(self.p_i + t * (self.p_j - self.p_i), phi)
+
+    def contains(self, line, atol=1e-9):
+        """Whether ``(a, b, c)`` has a common direction and lies between the parallels through the points."""
+        a, b, c = _normalise(line)
+        if not any(_in_arc(np.arctan2(a, -b), s, t, atol) for s, t in self.arcs):
+            return False
+        lo, hi = sorted((a * self.p_i[0] + b * self.p_i[1], a * self.p_j[0] + b * self.p_j[1]))
+        return bool(lo - atol <= -c <= hi + atol)
+
+
+@dataclass
+class SimplifiedBisector:
+    """The boundary of ``MGS(P1, P2)`` (3.2) as pieces ``D_1..D_10``, characteristic points ``P_1..P_8``,
+    pencils ``F_1..F_8`` and bands (Richard 2011 ch. 3 §6.1, Property 10, Lemma 2, Properties 11–12).
+
+    The MGS is the plane minus two convex regions, ``C_1`` next to ``P1`` (points nearer every corner of
+    ``P1`` than any corner of ``P2``) and ``C_2`` next to ``P2``; each is an intersection of 16 half-planes
+    bounded by corner bisectors (:func:`_convex_side`). Their boundaries are ``D_1..D_5`` (vertices
+    ``P_1..P_4``, ``P_i = D_i ∩ D_{i+1}``) and ``D_6..D_10`` (``P_5..P_8``, ``P_i = D_{i+1} ∩ D_{i+2}``),
+    numbered so that ``D_1, D_10`` and ``D_5, D_6`` are the collinear half-lines (Lemma 2).
+
+    Examples
+    --------
+    >>> m = SimplifiedBisector.of([0, 0], [5, 2])
+    >>> len(m.points), len(m.pencils()), m.pieces()
+    (8, 8, (6, 4))
+    """
+
+    p1: np.ndarray
+    p2: np.ndarray
+    points: np.ndarray  # (8, 2): P_1..P_8 (fewer in degenerate positions)
+    split: int  # number of characteristic points on the boundary of C_1
+    ends: np.ndarray  # (4, 2): directions of the half-lines D_1, D_5, D_6, D_10 (away from their point)
+
+    @classmethod
+    def of(cls, p1, p2):
+        p1, p2 = np.asarray(p1, float), np.asarray(p2, float)
+        d = p2 - p1
+        t = np.array([-d[1], d[0]])
+        a1, h1 = _convex_side(p1, p2)
+        a2, h2 = _convex_side(p2, p1)
+        # both boundaries run along +t: the half-line of C_1 at one end is collinear with the half-line of
+        # C_2 at the other (a corner bisector crossing between the pixels), so D_1 ~ D_10 and D_5 ~ D_6
+        v1 = _vertices(a1, h1, t)  # P_1..P_4
+        v2 = _vertices(a2, h2, t)  # P_5..P_8
+        ends = np.array([_end_direction(a1, h1, v1[0], -t), _end_direction(a1, h1, v1[-1], t),
+                         _end_direction(a2, h2, v2[0], -t), _end_direction(a2, h2, v2[-1], t)])  # fmt: skip
+        return cls(p1, p2, np.concatenate([v1, v2]), len(v1), ends)
+
+    def pieces(self):
+        """``(segments, half-lines)`` of the boundary: ``(6, 4)`` in general position (Property 10)."""
+        return len(self.points) - 2, 4
+
+    def support_lines(self):
+        """The half-lines ``D_1, D_5, D_6, D_10`` as lines ``(a, b, c)``."""
+        ends = [self.points[0], self.points[self.split - 1], self.points[self.split], self.points[-1]]
+        return np.array([_lines(p, np.arctan2(d[1], d[0])) for p, d in zip(ends, self.ends, strict=True)])
+
+    def pencils(self):
+        """``F_1..F_8``: at each characteristic point, the directions swept from one boundary piece to
+        the next (the lines through ``P_i`` that do not enter ``C_1`` or ``C_2`` near ``P_i``)."""
+        out = []
+        for side, (lo, hi) in enumerate([(0, self.split), (self.split, len(self.points))]):
+            pts = self.points[lo:hi]
+            first, last = self.ends[2 * side], self.ends[2 * side + 1]
+            for k, p in enumerate(pts):
+                incoming = -first if k == 0 else p - pts[k - 1]
+                outgoing = last if k == len(pts) - 1 else pts[k + 1] - p
+                start = np.arctan2(incoming[1], incoming[0])
+                cross = incoming[0] * outgoing[1] - incoming[1] * outgoing[0]
+                turn = np.arctan2(cross, incoming @ outgoing)
+                out.append(Pencil(lo + k + 1, p, float(start), float(turn)))
+        return out
+
+    def bands(self):
+        """The non-empty ``Band(P_i, P_j)``, ``i`` on ``C_1``'s boundary, ``j`` on ``C_2``'s."""
+        f = self.pencils()
+        out = []
+        for fi in f[: self.split]:
+            for fj in f[self.split :]:
+                arcs = _arc_intersection(_arc(fi), _arc(fj))
+                if arcs:
+                    out.append(Band(fi.index, fj.index, fi.point, fj.point, arcs))
+        return out
+
+    def contains_line(self, line):
+        """Whether the whole line ``(a, b, c)`` lies in the MGS: each convex region ``C_k`` lies on one side
+        (its vertices strictly, its half-lines not crossing)."""
+        a, b, c = _normalise(line)
+        for lo, hi, e in ((0, self.split, self.ends[:2]), (self.split, len(self.points), self.ends[2:])):
+            side = self.points[lo:hi] @ [a, b] + c
+            slope = e @ [a, b]
+            if not ((np.all(side > -1e-12) and np.all(slope >= -1e-12)) or
+                    (np.all(side < 1e-12) and np.all(slope <= 1e-12))):  # fmt: skip
+                return False
+        return True
+
+    def contains_point(self, points):
+        """Membership of points in the MGS, from (3.2) (:func:`in_mgs`)."""
+        return in_mgs(points, self.p1, self.p2)
+
+
+def _normalise(line):
+    a, b, c = (float(v) for v in line)
+    s = np.hypot(a, b)
+    return a / s, b / s, c / s
+
+
+def _lines(points, phi):
+    """Lines through ``points`` with direction angles ``phi``, as unit-normal ``(a, b, c)``."""
+    points, phi = np.broadcast_arrays(np.asarray(points, float), np.asarray(phi, float)[..., None])
+    phi = phi[..., 0]
+    a, b = -np.sin(phi), np.cos(phi)
+    return np.stack([a, b, -(a * points[..., 0] + b * points[..., 1])], -1)
+
+
+def _arc(pencil):
+    """A pencil's directions as ``(start, length)`` mod π with a non-negative length."""
+    start, turn = pencil.start, pencil.turn
+    return ((start + turn) % np.pi, -turn) if turn < 0 else (start % np.pi, turn)
+
+
+def _in_arc(phi, start, turn, atol):
+    start, length = _arc(Pencil(0, None, start, turn))
+    return (phi - start + atol) % np.pi <= length + 2 * atol
+
+
+def _arc_intersection(x, y):
+    """Intersection of two arcs ``(start, length)`` of the circle of line directions (circumference π)."""
+    (s1, l1), (s2, l2) = x, y
+    rel = (s2 - s1) % np.pi
+    out = []
+    lo, hi = rel, min(l1, rel + l2)
+    if hi > lo:
+        out.append((s1 + lo, hi - lo))
+    if rel + l2 > np.pi:  # y wraps past s1
+        hi = min(l1, rel + l2 - np.pi)
+        if hi > 0:
+            out.append((s1, hi))
+    return out
+
+
+def _pixel_distance_range(point, pixel):
+    """``d_min`` and ``d_max`` from ``point`` to the unit square ``pixel``."""
+    p, q = np.asarray(point, float), np.asarray(pixel, float)
+    gap = np.maximum(np.abs(p - q) - 0.5, 0.0)
+    far = np.abs(p - q) + 0.5
+    return float(np.hypot(*gap)), float(np.hypot(*far))

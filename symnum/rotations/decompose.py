@@ -17,10 +17,11 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg
 
-from ._validate import as_rotations
+from ._validate import as_matrices, as_rotations, check_reconstruction, orthogonality_distance
 
 EPS = np.finfo(float).eps
 GROUP_ATOL = 1e-5  # degrees
+REFINE_GAP = 0.1  # singular values of Y − I, see _merge_close
 
 
 def lqi(angles, beta=15.0, atol=1e-11):
@@ -99,7 +100,8 @@ class Decomposition:
     matrix : ndarray, shape ``batch + (n, n)``
         The input.
     distance : ndarray, shape ``batch``
-        Frobenius distance of the input from the orthogonal group (0 for exact rotations).
+        Frobenius distance of the input from the orthogonal group (0 for exact rotations),
+        ``‖MᵀM − I‖_F / 2`` (computed on first access when the method did not need it).
     count : ndarray of int, shape ``batch``
         Number of rotation planes found (the rest are padding with angle 0).
     method : str
@@ -110,11 +112,17 @@ class Decomposition:
     angles: np.ndarray
     planes: np.ndarray
     matrix: np.ndarray
-    distance: np.ndarray
+    _distance: np.ndarray | None
     count: np.ndarray
     method: str
     fallbacks: int = 0
     extra: dict = field(default_factory=dict)
+
+    @property
+    def distance(self):
+        if self._distance is None:
+            self._distance = orthogonality_distance(self.matrix)
+        return self._distance
 
     @property
     def degrees(self):
@@ -191,6 +199,7 @@ def decompose(
     pair_rule="threshold",
     sort=True,
     max_distance=1.0,
+    refine=None,
 ):
     """Decompose (near-)rotations into planar rotations in completely orthogonal planes.
 
@@ -207,9 +216,12 @@ def decompose(
     precision : int, optional
         Noise decimal ``p`` (GA): ``tol = n · s_1 · 10^-p``; default ``n · s_1 · eps`` (Matlab ``orth``).
     engine : {"batched", "scipy"}
-        Schur only: ``"batched"`` is a vectorised real Schur form for normal matrices (eigenvectors of
-        ``(M + Mᵀ)/2`` paired by ``(M − Mᵀ)/2``, checked and redone with LAPACK when the check fails);
-        ``"scipy"`` is ``scipy.linalg.schur`` per matrix, as in the thesis.
+        Schur only: ``"batched"`` is a vectorised real Schur form for normal matrices (a Krylov basis
+        of ``(M + Mᵀ)/2``, then its eigenvectors, paired by ``(M − Mᵀ)/2``; every result is checked and
+        redone by the next tier, LAPACK last, when the check fails; see ``_schur_batched``). Its check
+        also certifies the input: no ``MᵀM`` or determinant is computed for exact rotations (see
+        :func:`~symnum.rotations._validate.check_reconstruction`). ``"scipy"`` is
+        ``scipy.linalg.schur`` per matrix, as in the thesis.
     angle_rule : {"atan2", "thesis"}
         Schur angles: ``atan2(T21 − T12, T11 + T22)``, or the thesis's
         ``sign(T21) · arccos(round(T11, 3))`` (reproduces its printed values; spec §6).
@@ -220,6 +232,15 @@ def decompose(
         Order the planes by decreasing ``|θ|``.
     max_distance : float
         Accepted ``‖MᵀM − I‖_F / 2``; ``numpy.inf`` for very noisy data (see :func:`as_rotations`).
+    refine : bool, optional
+        GA only; default ``beta == 0 and precision is None`` (exact data). A refinement of ours, not
+        in the thesis: components whose singular pairs are closer than ``0.1`` are merged (the SVD
+        mixes them by ``≈ 30ε/gap``), and Alg. 2 takes each ``x̄`` as an eigenvector of the symmetric
+        part of ``R`` on the quasi-isogonal subspace instead of a projected basis vector
+        (:func:`_alg2_ritz`), so that ``x̄ ∧ ȳ`` is invariant (Lemma 1's criterion) even for angles
+        ``10⁻¹²`` apart. Off by
+        default for ``β > 0`` or a noise decimal ``p``: the thesis's experiments (Figs 3.1–3.4) study
+        the literal Alg. 2, whose ``O(δ)`` bias for grouped unequal angles makes the β trade-off.
 
     Returns
     -------
@@ -241,18 +262,23 @@ def decompose(
     >>> np.abs(d.degrees).round(6), bool(d.error < 1e-13)
     (array([60., 34., 33.]), True)
     """
-    m, distance = as_rotations(matrix, max_distance)
+    if method == "schur" and engine == "batched":
+        # the reconstruction check certifies most rows: no MᵀM, no determinant (see check_reconstruction)
+        m, distance = as_matrices(matrix), None
+    else:
+        m, distance = as_rotations(matrix, max_distance)
     batch, n = m.shape[:-2], m.shape[-1]
     flat = m.reshape(-1, n, n)
+    fallbacks = 0
     if method == "ga":
-        angles, planes, count = _ga(flat, beta, precision, pair_rule)
-        fallbacks = 0
+        refine = (beta == 0 and precision is None) if refine is None else bool(refine)
+        angles, planes, count = _ga(flat, beta, precision, pair_rule, refine)
     elif method == "schur":
         if engine == "batched":
-            angles, planes, count, fallbacks = _schur_batched(flat, angle_rule, distance.reshape(-1))
+            angles, planes, count, fallbacks, err = _schur_chunks(flat, angle_rule)
+            check_reconstruction(m, err.reshape(batch), max_distance)
         elif engine == "scipy":
             angles, planes, count = _schur_scipy(flat, angle_rule)
-            fallbacks = 0
         else:
             raise ValueError(f"decompose: engine must be 'batched' or 'scipy', got {engine!r}")
     else:
@@ -295,7 +321,7 @@ def svd_angles(s, r):
     return np.degrees(2 * np.arcsin(np.clip(pair / 2, 0.0, 1.0)))
 
 
-def _ga(m, beta, precision, pair_rule):
+def _ga(m, beta, precision, pair_rule, refine):
     big, n = m.shape[0], m.shape[-1]
     k = n // 2
     u_svd, s, _ = np.linalg.svd(m - np.eye(n))
@@ -309,23 +335,46 @@ def _ga(m, beta, precision, pair_rule):
     for b in range(big):
         # GROUP_ATOL also groups angles the SVD cannot tell apart (near π its angles carry ~1e-6° errors):
         # their separate singular-vector pairs would not span invariant planes
-        comps = lqi(svd_angles(s[b], r[b]).tolist(), beta, GROUP_ATOL)
-        patterns.setdefault(tuple(len(c) for c in comps), []).append(b)
+        pattern = [len(c) for c in lqi(svd_angles(s[b], r[b]).tolist(), beta, GROUP_ATOL)]
+        if refine:
+            pattern = _merge_close(pattern, s[b, 0 : 2 * r[b] : 2], s[b, 1 : 2 * r[b] : 2])
+        patterns.setdefault(tuple(pattern), []).append(b)
     for pattern, idx in patterns.items():
         idx = np.asarray(idx)
-        a, p = _ga_group(u_svd[idx], m[idx], pattern, pair_rule)
+        a, p = _ga_group(u_svd[idx], m[idx], pattern, pair_rule, refine)
         angles[idx], planes[idx] = a, p
     return angles, planes, r
 
 
-def _ga_group(w, y, pattern, pair_rule):
+def _merge_close(pattern, first, second):
+    """Merge consecutive LQI components whose singular pairs are closer than ``REFINE_GAP``.
+
+    Singular vectors of ``Y − I`` for pairs a gap ``g`` apart are mixed by ``≈ 30 ε / g`` (measured:
+    7·10⁻¹³ at ``g = 10⁻²``), so components closer than ``REFINE_GAP = 0.1`` do not span invariant
+    planes to ``10⁻¹³``; their union does, and the refined Alg. 2 (:func:`_alg2_ritz`) splits it exactly.
+    """
+    out, c0 = [pattern[0]], pattern[0]
+    for alpha in pattern[1:]:
+        # the last singular value of the previous component against the first of this one
+        if second[c0 - 1] - first[c0] < REFINE_GAP:
+            out[-1] += alpha
+        else:
+            out.append(alpha)
+        c0 += alpha
+    return out
+
+
+def _ga_group(w, y, pattern, pair_rule, refine):
     """Alg. 3 steps 5–7 for matrices sharing one LQI pattern (vectorised over them)."""
     n = w.shape[-1]
     pairs, c0 = [], 0
     for alpha in pattern:
         # [R] cumulative column ranges (spec §12 item 7; the thesis's (2.5) writes 2α_{k−1}+1 … 2α_k)
         sub = w[:, :, c0 : c0 + 2 * alpha]
-        pairs += [(sub[:, :, 0], sub[:, :, 1])] if alpha == 1 else _alg2(sub, y, alpha, pair_rule)
+        if alpha == 1:
+            pairs.append((sub[:, :, 0], sub[:, :, 1]))
+        else:
+            pairs += _alg2_ritz(sub, y, alpha) if refine else _alg2(sub, y, alpha, pair_rule)
         c0 += 2 * alpha
     found = len(pairs)
     pairs += [(w[:, :, j], w[:, :, j + 1]) for j in range(c0, 2 * (n // 2), 2)]
@@ -335,6 +384,48 @@ def _ga_group(w, y, pattern, pair_rule):
     if found:
         angles[:, :found] = contraction_angles(u[:, :found], v[:, :found], y)
     return angles, np.stack([u, v], axis=2)
+
+
+def _alg2_ritz(sub, y, alpha):
+    """Alg. 2 with a refined choice of ``x̄``: eigenvectors of the symmetric part of ``R`` on the subspace.
+
+    Alg. 2 builds each plane as ``x̄ ∧ ȳ`` (``ȳ = R x̄``); by Lemma 1's criterion that plane is invariant
+    when ``(R + R⁻¹) x̄ = 2 cos θ x̄``. Taking ``x̄`` among the projected basis vectors satisfies this only
+    when the grouped angles are exactly equal (error ``O(δ)`` for angles ``δ`` apart, spec §5). Here
+    ``x̄`` is an eigenvector (Ritz vector) of ``S = (B + Bᵀ)/2``, ``B`` the restriction of ``R`` to the
+    quasi-isogonal subspace (of ``KᵀK``, ``K = (B − Bᵀ)/2``, when the angles are near 0 or π): its
+    residual is at rounding level whatever ``δ``, so ``x̄ ∧ ȳ`` is invariant to ``ε / |sin θ|`` and the
+    angles inside the group come out distinct and exact. When ``|sin θ|`` is too small for ``ȳ`` to fix
+    the plane, the partner is the Ritz vector of the nearest eigenvalue if that plane is more invariant.
+    The rest of Alg. 2 (Gram–Schmidt on planes) is unchanged. Not in the thesis; see ``refine``.
+    """
+    dim = 2 * alpha
+    b = np.swapaxes(sub, 1, 2) @ y @ sub  # R on the subspace, in the coordinates of ``sub``
+    sym, skew = (b + np.swapaxes(b, 1, 2)) / 2, (b - np.swapaxes(b, 1, 2)) / 2
+    # near θ = 0 or π the cosines of the grouped angles agree to rounding (cos(π − ε) = −1 + ε²/2) and
+    # cannot order the planes, while the sines still can: there use KᵀK (eigenvalues sin²θ), which has the
+    # same eigenvectors for a rotation (KᵀK = I − S²)
+    flat = np.abs(np.trace(sym, axis1=1, axis2=2)) / dim > 0.5
+    lam, ritz = np.linalg.eigh(np.where(flat[:, None, None], np.swapaxes(skew, 1, 2) @ skew, sym))
+    basis = np.zeros(sub.shape[:1] + (dim, 0))
+    pick = np.arange(len(sub))
+    out = []
+    for _ in range(alpha):
+        cand = _reject(np.swapaxes(ritz, 1, 2), basis)  # rows: Ritz vectors outside the planes built
+        i = np.argmax(np.linalg.norm(cand, axis=-1), axis=-1)
+        x = _unit(cand[pick, i])
+        z = (b @ x[:, :, None])[:, :, 0]  # ȳ = R x̄
+        done = np.concatenate([basis, x[:, :, None]], axis=-1)
+        # two candidates for the partner: ȳ − (ȳ·x̄) x̄ = K x̄ = sin θ v̄, which has an absolute error ≈ ε
+        # and fails as sin θ → 0, and the Ritz vector of the nearest eigenvalue, which fails when that
+        # eigenvalue is not isolated (an isoclinic cluster); keep the one whose plane is more invariant
+        with np.errstate(invalid="ignore", divide="ignore"):
+            first = _unit(_reject(z[:, None, :], done)[:, 0])
+        second = _nearest_ritz(basis, x, ritz, lam, i)
+        vv = np.where((_defect(b, x, first) <= _defect(b, x, second))[:, None], first, second)
+        basis = np.concatenate([basis, x[:, :, None], vv[:, :, None]], axis=-1)
+        out.append((np.einsum("gnc,gc->gn", sub, x), np.einsum("gnc,gc->gn", sub, vv)))
+    return out
 
 
 def _alg2(sub, y, alpha, pair_rule):
@@ -366,6 +457,26 @@ def _alg2(sub, y, alpha, pair_rule):
         basis = np.concatenate([basis, uu[:, :, None], vv[:, :, None]], axis=-1)
         out.append((np.einsum("gnc,gc->gn", sub, uu), np.einsum("gnc,gc->gn", sub, vv)))
     return out
+
+
+def _defect(b, x, v):
+    """``‖B P − P (Pᵀ B P)‖_F`` for ``P = [x v]``: how far the plane of ``x, v`` is from invariant."""
+    p = np.stack([x, v], axis=-1)
+    bp = b @ p
+    res = bp - p @ (np.swapaxes(p, 1, 2) @ bp)
+    out = np.sqrt(np.einsum("gij,gij->g", res, res))
+    # a zero v (K x̄ = 0 exactly) would give a zero defect
+    return np.where(np.isfinite(out) & (np.linalg.norm(v, axis=-1) > 0.5), out, np.inf)
+
+
+def _nearest_ritz(basis, x, ritz, lam, i):
+    """The Ritz vector of the eigenvalue nearest ``lam[i]`` that is mostly outside ``basis`` and ``x``
+    (rejected from them and normalised): the partner of ``x`` in its eigenspace when ``K x ≈ 0``."""
+    cand = _reject(np.swapaxes(ritz, 1, 2), np.concatenate([basis, x[:, :, None]], axis=-1))
+    norms = np.linalg.norm(cand, axis=-1)
+    gap = np.abs(lam - np.take_along_axis(lam, i[:, None], 1))
+    best = np.argmin(np.where(norms > 0.5, gap, np.inf), axis=-1)
+    return _unit(cand[np.arange(len(best)), best])
 
 
 def _unit(x):
@@ -472,35 +583,123 @@ def schur_one(m, rule="atan2"):
     return np.array(angles[: n // 2]), np.array(planes[: n // 2]), found
 
 
-def _schur_batched(m, rule, distance):
-    """A real Schur form of normal matrices, vectorised over the batch (three tiers, each checked).
+SCHUR_CHUNK = 1024  # matrices per pass: the (chunk, n, n) work arrays stay in cache (~1 MB at n = 12)
+
+
+def _schur_chunks(m, rule):
+    """:func:`_schur_batched` over chunks of ``SCHUR_CHUNK`` matrices, concatenated."""
+    if len(m) <= SCHUR_CHUNK:
+        return _schur_batched(m, rule)
+    parts = [_schur_batched(m[i : i + SCHUR_CHUNK], rule) for i in range(0, len(m), SCHUR_CHUNK)]
+    angles, planes, count, err = (np.concatenate([p[j] for p in parts]) for j in (0, 1, 2, 4))
+    return angles, planes, count, sum(p[3] for p in parts), err
+
+
+def _schur_batched(m, rule):
+    """A real Schur form of normal matrices, vectorised over the batch (four tiers, each checked).
 
     The symmetric part ``S = (M + Mᵀ)/2`` has the eigenvalues ``cos θ_i``, each twice, and its eigenspaces
-    are invariant under ``M``. (1) When the angles ``|θ_i|`` are distinct, consecutive eigenvectors of
-    ``S`` span the planes: ``Q = eigenvectors``, ``T = Qᵀ M Q`` is block-diagonal. (2) Otherwise (equal or
-    opposite angles: an isoclinic cluster), an eigenvector ``u`` is paired with ``K u``, ``K = (M − Mᵀ)/2``,
-    deflating the planes already built (Lemma 1: ``span(u, M u)`` is invariant on such a cluster).
-    (3) What still fails the check ``‖M − Q T_rot Qᵀ‖_F ≤ 10·distance + 2·10⁻¹⁴ n`` is redone with
-    LAPACK's real Schur form (:func:`schur_one`).
+    (the planes) are invariant under ``M``; ``K = (M − Mᵀ)/2`` maps a unit ``u`` of the plane of ``θ`` to
+    ``sin θ`` times its partner ``v``. (0) A Krylov basis of ``S`` from one start vector holds one vector
+    per eigenspace (``⌈n/2⌉`` of them): a Rayleigh–Ritz step (``eigh`` of size ``⌈n/2⌉``, a quarter of the
+    work of size ``n``) gives the ``u_i``, and ``v_i = K u_i / ‖K u_i‖``
+    (:func:`_krylov_basis`). It loses accuracy as ``ε / |sin θ_i|`` and fails on equal angles, so every
+    row is checked. (1) The rows that fail: consecutive eigenvectors of ``S`` span the planes when the
+    ``|θ_i|`` are distinct. (2) Equal or opposite angles (an isoclinic cluster): an eigenvector ``u`` is
+    paired with ``K u``, deflating the planes already built (Lemma 1: ``span(u, M u)`` is invariant on such
+    a cluster). (3) What still fails is redone with LAPACK's real Schur form (:func:`schur_one`).
+
+    The check: ``‖M − Q T_rot Qᵀ‖_F ≤ 10⁻¹⁴ n`` and ``‖VVᵀ − I‖_F ≤ 10⁻¹⁴ n`` for tier 0,
+    ``‖M − Q T_rot Qᵀ‖_F ≤ 10·distance + 2·10⁻¹⁴ n`` for tiers 1–2, where the distance from O(n) is
+    computed only for the rows that miss ``2·10⁻¹⁴ n``. Returns the error per row (``inf`` for tier 3) for
+    :func:`~symnum.rotations._validate.check_reconstruction`.
     """
     n = m.shape[-1]
-    k = n // 2
-    tol = 10 * distance + 2e-14 * n
-    sym = (m + np.swapaxes(m, -1, -2)) / 2
-    lam, vec = np.linalg.eigh(sym)
-    angles, planes, err = _from_basis(m, vec, rule)
-    bad = np.flatnonzero(err > tol)
+    base = 2e-14 * n
+    q, orth = _krylov_basis(m)
+    angles, planes, err = _from_basis(m, q, rule)
+    # tier 0 is held to half the tolerance, so that its results are as accurate as LAPACK's; that redoes
+    # ~5 % of Haar rotations at n = 12, mostly those with an angle near 0 or π (small |sin θ|)
+    err[~(orth <= base / 2)] = np.inf  # NaN (a Krylov breakdown) fails too
+    redo = np.flatnonzero(~(err <= base / 2))
     fallbacks = 0
+    if redo.size:
+        a, p, e, fallbacks = _schur_eigh(m[redo], rule, base)
+        angles[redo], planes[redo], err[redo] = a, p, e
+    count = np.sum(np.abs(angles) > 1e-12, axis=-1)
+    return angles, planes, count, fallbacks, err
+
+
+def _krylov_basis(m):
+    """Tier (0) of :func:`_schur_batched`: Lanczos on ``S`` (full reorthogonalisation), Ritz vectors
+    ``u_i``, partners ``v_i ∝ K u_i``. Returns the basis as columns ``(u_1, v_1, …, u_k, v_k[, axis])`` and
+    ``‖VVᵀ − I‖_F``."""
+    big, n = m.shape[0], m.shape[-1]
+    k = n // 2
+    dim = k + n % 2  # one vector per eigenvalue of S: the k cosines and, for odd n, the fixed axis
+    two_s = m + np.swapaxes(m, 1, 2)
+    q = np.empty((big, dim, n))  # Krylov vectors as rows
+    sq = np.empty((big, dim, n))  # their images by 2S, reused for the Rayleigh quotient
+    # any fixed start vector is generic for Haar rotations; this one has no zero or repeated entry
+    x = np.cos(1.2345 * np.arange(1, n + 1))
+    q[:, 0] = x / np.linalg.norm(x)
+    broken = np.zeros(big, bool)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        for j in range(1, dim + 1):
+            w = q[:, j - 1 : j] @ two_s
+            sq[:, j - 1] = w[:, 0]
+            if j == dim:
+                break
+            # the three-term recurrence, then one full Gram–Schmidt pass ("twice is enough", Kahan–Parlett)
+            for i in range(max(0, j - 2), j):
+                w[:, 0] -= np.einsum("bi,bi->b", w[:, 0], q[:, i])[:, None] * q[:, i]
+            done = q[:, :j]
+            w -= (w @ np.swapaxes(done, 1, 2)) @ done
+            norm = np.sqrt(np.einsum("bij,bij->b", w, w))
+            # breakdown: the Krylov space closed early (equal angles, or a plane the start vector misses)
+            broken |= ~(norm > 1e-8)
+            q[:, j] = np.where(broken[:, None], 0.0, w[:, 0] / norm[:, None])
+        h = sq @ np.swapaxes(q, 1, 2)
+        _, y = np.linalg.eigh((h + np.swapaxes(h, 1, 2)) / 2)
+        u = np.swapaxes(y, 1, 2) @ q  # Ritz vectors as rows, cos θ ascending (|θ| descending)
+        v = u[:, :k] @ (np.swapaxes(m, 1, 2) - m)  # rows (K u_i)ᵀ = −u_iᵀ K, times 2
+        v -= (v @ np.swapaxes(u, 1, 2)) @ u
+        v /= np.sqrt(np.einsum("bkn,bkn->bk", v, v))[:, :, None]
+        gram = v @ np.swapaxes(v, 1, 2) - np.eye(k)
+        orth = np.sqrt(np.einsum("bij,bij->b", gram, gram))
+    orth[broken] = np.inf
+    rows = np.empty((big, n, n))
+    rows[:, 0 : 2 * k : 2] = u[:, :k]
+    rows[:, 1 : 2 * k : 2] = v
+    if n % 2:
+        rows[:, -1] = u[:, -1]  # eigenvalue 1 of S, the largest
+    return np.swapaxes(rows, 1, 2), orth
+
+
+def _schur_eigh(m, rule, base):
+    """Tiers (1)–(3) of :func:`_schur_batched` from the eigenvectors of ``S``."""
+    n = m.shape[-1]
+    k = n // 2
+    lam, vec = np.linalg.eigh(m + np.swapaxes(m, -1, -2))
+    lam = lam / 2
+    angles, planes, err = _from_basis(m, vec, rule)
+    bad = np.flatnonzero(~(err <= base))
+    fallbacks = 0
+    if bad.size:
+        # noisy input: accept errors up to 10 × the distance from O(n)
+        tol = 10 * orthogonality_distance(m[bad]) + base
+        keep = err[bad] <= tol
+        bad, tol = bad[~keep], tol[~keep]
     if bad.size:
         q, filled = _deflated_basis(m[bad], lam[bad], vec[bad])
         a2, p2, e2 = _from_basis(m[bad], _complete(q), rule)
-        ok = (filled == 2 * k) & (e2 <= tol[bad])
-        angles[bad[ok]], planes[bad[ok]] = a2[ok], p2[ok]
+        ok = (filled == 2 * k) & (e2 <= tol)
+        angles[bad[ok]], planes[bad[ok]], err[bad[ok]] = a2[ok], p2[ok], e2[ok]
         for j in bad[~ok]:
             angles[j], planes[j], _ = schur_one(m[j], rule)
+            err[j] = np.inf
         fallbacks = int((~ok).sum())
-    count = np.sum(np.abs(angles) > 1e-12, axis=-1)
-    return angles, planes, count, fallbacks
+    return angles, planes, err, fallbacks
 
 
 def _from_basis(m, full, rule):
@@ -601,7 +800,8 @@ def _partner(q, u, vec, lam, i):
     cand = vec - np.einsum("gnc,gcj->gnj", q, np.einsum("gnc,gnj->gcj", q, vec))
     cand -= u[:, :, None] * np.einsum("gn,gnj->gj", u, cand)[:, None, :]
     norms = np.linalg.norm(cand, axis=1)
-    score = norms - np.abs(lam - lam[:, i : i + 1])
+    idx = np.broadcast_to(np.asarray(i), lam.shape[:1])[:, None]
+    score = norms - np.abs(lam - np.take_along_axis(lam, idx, 1))
     best = np.argmax(score, axis=-1)
     pick = np.arange(len(best))
     return cand[pick, :, best] / np.maximum(norms[pick, best], 1e-300)[:, None]

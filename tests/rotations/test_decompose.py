@@ -11,31 +11,29 @@ from symnum.rotations import (
     decompose,
     plane_rotation,
     random_rotations,
+    rotations_from_angles,
 )
 
 # The issue asks for 10^4 rotations per n; the default suite runs 200 per n and kind, --runslow the 10^4.
 QUICK, FULL = 200, 10_000
 DIMENSIONS = range(3, 16)
-# Alg. 3 builds each plane of an isogonal group as x̄ ∧ ȳ (Alg. 2): with angles that differ by δ but are
-# grouped, the plane is invariant only up to O(δ) (spec §5); ungrouped near-equal singular pairs of Y − I
-# mix at eps/gap instead. The worst case of the two is ~1e-8 (δ ≈ 1e-8), reached by the random companion
-# angles of the "equal"/"pi" kinds in 10^4 draws; "close"/"near_pi" (δ ≤ 2e-12) give a few 1e-12. So the GA
-# bound is 1e-8 for those kinds, and the Haar, isoclinic and right-isoclinic cases meet the issue's 1e-12.
-# The Schur method meets 1e-12 everywhere.
-GA_LOOSE = {"close", "equal", "pi", "near_pi", "mixed"}
+# With beta = 0 the GA method refines Alg. 2 (decompose(refine=...)): near-equal singular pairs are merged
+# and each plane is built from a Ritz vector of the symmetric part, so angles 1e-12 apart (and within 1e-12
+# of π) reconstruct to rounding like the Schur method. Without the refinement the literal Alg. 2 has the
+# O(δ) bias of spec §5 (test_literal_alg2_bias_on_near_equal_angles).
 
 
-def _check(d, bound):
-    assert d.error.max() <= bound, d.error.max()
-    assert d.commutator_error().max() <= 1e-12
+def _check(d, bound, kind):
+    assert d.error.max() <= bound, (kind, d.method, d.error.max())
+    assert d.commutator_error().max() <= 1e-12, (kind, d.method)
 
 
 def _run(n, count, seed):
     rng = np.random.default_rng(seed)
     cases = {"haar": random_rotations(n, count, rng), **adversarial_rotations(n, count, rng)}
     for kind, r in cases.items():
-        _check(decompose(r, "schur"), 1e-12)
-        _check(decompose(r, "ga", beta=0), 1e-8 if kind in GA_LOOSE else 1e-12)
+        _check(decompose(r, "schur"), 1e-12, kind)
+        _check(decompose(r, "ga", beta=0), 1e-12, kind)
 
 
 @pytest.mark.parametrize("n", DIMENSIONS)
@@ -47,6 +45,20 @@ def test_exact_rotations_reconstruct(n):
 @pytest.mark.parametrize("n", DIMENSIONS)
 def test_exact_rotations_reconstruct_full(n):
     _run(n, FULL, 100 + n)
+
+
+def test_literal_alg2_bias_on_near_equal_angles():
+    """Spec §5 [R]: grouped angles δ apart leave x̄ ∧ ȳ invariant only to O(δ); the refinement removes it."""
+    rng = np.random.default_rng(11)
+    basis = random_rotations(6, 50, rng)
+    delta = 1e-6
+    angles = np.array([1.0, 1.0 + delta, 1.0 - delta])
+    r = np.stack([rotations_from_angles(angles, q) for q in basis])
+    literal = decompose(r, "ga", beta=1e-3, refine=False)  # groups the three angles (β in degrees)
+    refined = decompose(r, "ga", beta=1e-3, refine=True)
+    assert 1e-3 * delta < literal.error.max() < 10 * delta
+    assert refined.error.max() < 1e-12
+    assert np.allclose(np.sort(np.abs(refined.angles), -1), np.sort(angles), atol=1e-12)
 
 
 def test_scipy_engine_and_thesis_rule_agree_on_exact_rotations():
@@ -103,20 +115,39 @@ def test_noisy_rotation_is_accepted_and_its_distance_reported():
         assert float(d.error) < 0.02
 
 
+REFLECTION_4D = np.diag([1.0, 1.0, 1.0, -1.0]) @ random_rotations(4, 1, np.random.default_rng(9))[0]
+
+
+@pytest.mark.parametrize("method", ["ga", "schur"])
 @pytest.mark.parametrize(
     ("matrix", "message"),
     [
         (np.ones((3, 4)), "square"),
         (np.ones(3), "square"),
         (np.full((3, 3), np.nan), "NaN"),
+        (np.array([[1.0, 0, 0], [0, np.inf, 0], [0, 0, 1]]), "NaN or infinite"),
         (2 * np.eye(3), "not orthogonal"),
-        (np.diag([1.0, 1.0, -1.0]), "det < 0"),
+        (np.diag([1.0, 1.0, -1.0]), "det <= 0"),
+        (REFLECTION_4D, "det <= 0"),
+        (REFLECTION_4D + 1e-3, "det <= 0"),  # a noisy reflection
+        (np.zeros((4, 4)), "not orthogonal|det <= 0"),
         (np.eye(16), "outside 2..15"),
     ],
 )
-def test_bad_input_gets_a_clear_error(matrix, message):
+def test_bad_input_gets_a_clear_error(matrix, message, method):
     with pytest.raises(NotARotationError, match=message):
-        decompose(matrix)
+        decompose(matrix, method)
+
+
+def test_bad_matrix_is_named_by_its_batch_index():
+    r = random_rotations(5, 6, np.random.default_rng(10)).reshape(2, 3, 5, 5)
+    r[1, 2] = np.diag([1.0, 1.0, 1.0, 1.0, -1.0]) @ r[1, 2]
+    for method in ("ga", "schur"):
+        with pytest.raises(NotARotationError, match=r"matrix \(1, 2\) has det <= 0"):
+            decompose(r, method)
+    r[1, 2] = 1.5 * r[0, 0]
+    with pytest.raises(NotARotationError, match=r"matrix \(1, 2\) is not orthogonal"):
+        decompose(r, "schur")
 
 
 def test_bad_options():
@@ -151,3 +182,16 @@ def test_schur_planes_sorted_by_decreasing_angle():
                 raw = decompose(r, "schur", engine=engine, sort=False)
                 assert np.allclose(np.sort(np.abs(raw.angles), -1)[:, ::-1], mag, atol=0, rtol=0)
                 assert d.error.max() <= 1e-12
+
+
+def test_schur_chunks_give_the_same_result(monkeypatch):
+    import sys
+
+    module = sys.modules["symnum.rotations.decompose"]
+    rng = np.random.default_rng(12)
+    r = np.concatenate([random_rotations(6, 300, rng), *adversarial_rotations(6, 30, rng).values()])
+    whole = decompose(r, "schur")
+    monkeypatch.setattr(module, "SCHUR_CHUNK", 64)
+    parts = decompose(r, "schur")
+    assert np.array_equal(whole.angles, parts.angles) and np.array_equal(whole.planes, parts.planes)
+    assert np.array_equal(whole.count, parts.count) and whole.fallbacks == parts.fallbacks

@@ -56,7 +56,8 @@ SKEW6 += [[0, 0, -1, 0, 1, 0], [-2, 0, 0, -1, 0, 1], [0, -1, 0, 0, -1, 0]]
         (4, [pi / 5, pi / 5]),  # isoclinic
         (4, [pi / 4, -pi / 4]),  # right-isoclinic
         (4, [2 * pi / 5, 0]),  # a zero component
-        (6, [pi / 3, pi / 4, pi / 6]),  # ~15 s: sympy simplification of the 6D rotor's images
+        # ~15 s idle (70 s on the loaded machine): sympy simplification of the 6D rotor's images
+        pytest.param(6, [pi / 3, pi / 4, pi / 6], marks=pytest.mark.slow),
         pytest.param(6, [pi / 6, pi / 6, pi / 4], marks=pytest.mark.slow),  # isoclinic pair in 6D
     ],
 )
