@@ -7,9 +7,10 @@ Submodules:
 - :mod:`.p3p`: all real solutions of system (2.1), poses, the régionnement;
 - :mod:`.camera`: intrinsics A, K = AAᵀ, projections, the calibration target;
 - :mod:`.epipolar`: fundamental matrix by "Svd", "Bezout", "Optim"; epipoles;
-- :mod:`.kruppa`: the Kruppa quadrics, three-view solving, coefficient balancing;
-- :mod:`.trials`: one randomised trial of the Table 2.2 / 2.4 experiments, for
-  :func:`symnum.experiments.sweep`;
+- :mod:`.kruppa`: the Kruppa quadrics, three-view solving, coefficient balancing, calibration by
+  multi-start least squares over positive-definite K;
+- :mod:`.trials`: randomised trials of the Table 2.2 / 2.4 experiments and of self-calibration on a
+  perspective set-up (``standard_views``), for :func:`symnum.experiments.sweep`;
 - :mod:`.gc_constraints`: the Grassmann–Cayley calibration equations of Part II ch. 2–4, compiled to
   batched kernels;
 - :mod:`.gc_calibrate`: calibration from photographs, a map and the scene's geometry (SVD steps, then

@@ -28,6 +28,8 @@ __all__ = [
     "solve_macaulay",
     "solve_local",
     "calibrate",
+    "refine",
+    "starts",
 ]
 
 # Order of the 6 entries of a symmetric 3×3 matrix (v of §6.1) and of the affine unknowns (Table 2.3).
@@ -316,9 +318,179 @@ def solve_local(system, start, method="lm"):
     return system.to_K(y), float(f @ f)
 
 
-def calibrate(F12, F13, F23, *, refine=True):
-    """Intrinsics from three fundamental matrices: Kruppa system, balancing, Macaulay null vector, and an
-    optional least-squares refinement started from it.
+# Weights making the Euclidean norm of v (PAIRS order) the Frobenius norm of the symmetric matrix.
+_FROBENIUS = np.array([1.0, 1.0, 1.0, np.sqrt(2), np.sqrt(2), np.sqrt(2)])
+# Multi-start of calibrate: the Macaulay root, then either square-pixel cameras at the image centre with
+# focal lengths FOCAL_FACTORS × the image width (given the image size), or the root with α_u, α_v scaled
+# by START_FACTORS and zero skew. A solution with aspect ratio beyond ASPECT (K near rank 2) is
+# degenerate, never chosen.
+FOCAL_FACTORS = (0.5, 1.0, 2.0, 4.0, 8.0)
+START_FACTORS = (0.5, 1.0, 2.0)
+ASPECT = 1e3
+
+
+def _k6_from_a(x):
+    """(K11, K22, K33, K12, K13, K23) of K = A Aᵀ and its Jacobian (6×5), A = [[a, s, u], [0, b, v],
+    [0, 0, 1]] with x = (a, s, u, b, v): positive definite for any a, b ≠ 0 (K33 = 1)."""
+    a, s, u, b, v = x
+    k6 = np.array([a * a + s * s + u * u, b * b + v * v, 1.0, s * b + u * v, u, v])
+    jac = np.array(
+        [
+            [2 * a, 2 * s, 2 * u, 0, 0],
+            [0, 0, 0, 2 * b, 2 * v],
+            [0, 0, 0, 0, 0],
+            [0, b, v, s, u],
+            [0, 0, 1, 0, 0],
+            [0, 0, 0, 0, 1],
+        ]
+    )
+    return k6, jac
+
+
+def _a_from_k(k):
+    """x = (a, s, u, b, v) of the upper-triangular A with A Aᵀ = K (K33 = 1), K given as (K11, K22,
+    K12, K13, K23); a non-positive-definite K is moved onto the cone (a², b² clipped at 1e-6 of K11,
+    K22)."""
+    k11, k22, k12, u, v = np.asarray(k, dtype=float)
+    b = np.sqrt(max(k22 - v * v, 1e-6 * abs(k22)))
+    s = (k12 - u * v) / b
+    a = np.sqrt(max(k11 - u * u - s * s, 1e-6 * abs(k11)))
+    return np.array([a, s, u, b, v])
+
+
+def _pair_maps(F):
+    """(L1, L2) with v(F K Fᵀ) = L1 k6 and v([e']×ᵀ K [e']×) = L2 k6 (eq. (2.13))."""
+    F = normalize_f(F)
+    _, e2 = epipoles(F)
+    return _linear_map(F), _linear_map(skew(e2).T)
+
+
+def _scale_free_residuals(maps, x):
+    """Kruppa's equations (2.13) in scale-free form, and their Jacobian in x = (a, s, u, b, v).
+
+    For each pair, F K Fᵀ / ‖F K Fᵀ‖ − [e']×ᵀ K [e']× / ‖[e']×ᵀ K [e']×‖ (Frobenius norms; both are
+    positive semi-definite for a positive definite K, so k of (2.13) is positive): 6 entries per pair,
+    each pair weighing the same whatever the scale of F, unlike the quadrics of :func:`pair_quadrics`.
+
+    Parameters
+    ----------
+    maps : list of (L1, L2) pairs, see :func:`_pair_maps`
+    x : array_like (5,)
+
+    Returns
+    -------
+    r : ndarray (6·pairs,), J : ndarray (6·pairs, 5)
+
+    Examples
+    --------
+    >>> from symnum.vision import camera, epipolar
+    >>> P, A, _ = camera.synthetic_views(3)
+    >>> maps = [_pair_maps(epipolar.fundamental_from_projections(P[i], P[j])) for i, j in ((0, 1), (0, 2))]
+    >>> K = A @ A.T / (A @ A.T)[2, 2]
+    >>> r, J = _scale_free_residuals(maps, _a_from_k([K[0, 0], K[1, 1], K[0, 1], K[0, 2], K[1, 2]]))
+    >>> bool(np.abs(r).max() < 1e-9), J.shape
+    (True, (12, 5))
+    """
+    k6, dk = _k6_from_a(x)
+    res, jac = [], []
+    for maps_pair in maps:
+        unit = []
+        for L in maps_pair:
+            m = _FROBENIUS * (L @ k6)
+            dm = _FROBENIUS[:, None] * (L @ dk)
+            norm = np.linalg.norm(m)
+            m = m / norm
+            unit.append((m, (dm - np.outer(m, m @ dm)) / norm))
+        res.append(unit[0][0] - unit[1][0])
+        jac.append(unit[0][1] - unit[1][1])
+    return np.concatenate(res), np.concatenate(jac)
+
+
+def refine(F12, F13, F23, starts):
+    """Least squares on :func:`_scale_free_residuals` over positive definite K = A Aᵀ, from each start;
+    the solution of smallest residual among the non-degenerate ones.
+
+    Parameters
+    ----------
+    starts : iterable of (K11, K22, K12, K13, K23)
+        Moved onto the positive definite cone first (:func:`_a_from_k`).
+
+    Returns
+    -------
+    K : ndarray (5,) (NaN if every start ends degenerate), sumsq : float
+
+    Examples
+    --------
+    >>> from symnum.vision import camera, epipolar
+    >>> P, A, _ = camera.synthetic_views(3)
+    >>> Fs = [epipolar.fundamental_from_projections(P[i], P[j]) for i, j in ((0, 1), (0, 2), (1, 2))]
+    >>> K, sumsq = refine(*Fs, [[1.5e6, 3e6, 0.0, 250.0, 250.0]])
+    >>> round(float(camera.intrinsics_from_K(K).alpha_u), 4), sumsq < 1e-20
+    (1345.7805, True)
+    """
+    from scipy.optimize import least_squares
+
+    maps = [_pair_maps(F) for F in (F12, F13, F23)]
+    best, best_cost = np.full(5, np.nan), np.inf
+    for start in starts:
+        x0 = _a_from_k(start)
+        scale = np.maximum(np.abs(x0), 1.0)  # unknowns of order 1 for the optimiser
+
+        def fun(z, scale=scale):
+            return _scale_free_residuals(maps, z * scale)[0]
+
+        def jac(z, scale=scale):
+            return _scale_free_residuals(maps, z * scale)[1] * scale
+
+        fit = least_squares(fun, x0 / scale, jac=jac, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15)
+        a, _, _, b, _ = x = fit.x * scale
+        cost = float(fit.fun @ fit.fun)
+        degenerate = not np.all(np.isfinite(x)) or min(abs(a), abs(b)) * ASPECT < max(abs(a), abs(b))
+        if not degenerate and cost < best_cost:
+            k6, _ = _k6_from_a(x)
+            best, best_cost = k6[_AFFINE], cost
+    return best, best_cost
+
+
+def starts(K, image_size=None):
+    """Starts for :func:`refine`: the root K (K11, K22, K12, K13, K23), then square-pixel cameras at the
+    centre of an image of `image_size` = (width, height) with α = FOCAL_FACTORS × width, or without an
+    image size the root with α_u, α_v scaled by START_FACTORS and zero skew.
+
+    Examples
+    --------
+    >>> [k.round(1).tolist() for k in starts([1e6, 2e6, 0.0, 250.0, 250.0], (512, 512))[:2]]
+    [[1000000.0, 2000000.0, 0.0, 250.0, 250.0], [131072.0, 131072.0, 65536.0, 256.0, 256.0]]
+    """
+    out = [np.asarray(K, dtype=float)]
+    if image_size is not None:
+        w, h = image_size
+        for f in FOCAL_FACTORS:
+            k6, _ = _k6_from_a([f * w, 0.0, w / 2, f * w, h / 2])
+            out.append(k6[_AFFINE])
+        return out
+    a, _, u, b, v = _a_from_k(K)
+    for fa, fb in itertools.product(START_FACTORS, repeat=2):
+        k6, _ = _k6_from_a([a * fa, 0.0, u, b * fb, v])
+        out.append(k6[_AFFINE])
+    return out
+
+
+def calibrate(F12, F13, F23, *, refine=True, image_size=None):
+    """Intrinsics from three fundamental matrices: Kruppa system, balancing, Macaulay null vector, then
+    (`refine`) a multi-start least-squares refinement over positive definite K.
+
+    The refinement (:func:`refine`) minimises the scale-free Kruppa residuals of
+    :func:`_scale_free_residuals` in K = A Aᵀ (A upper triangular: positive definite by construction) from
+    the null-vector root moved onto the positive definite cone and from the :func:`starts` (cameras at
+    the image centre when `image_size` is given, else the root's neighbours), and keeps the smallest
+    residual among non-degenerate solutions. Under pixel noise the image-centre starts find the local
+    minimum next to the true K (the best any solver of these equations can return) where the root's
+    neighbours often miss it.
+
+    Parameters
+    ----------
+    image_size : (width, height), optional
 
     Returns
     -------
@@ -338,6 +510,10 @@ def calibrate(F12, F13, F23, *, refine=True):
     system = balance(three_view_system(F12, F13, F23))
     sol = solve_macaulay(system)
     K = sol.K
-    if refine and np.all(np.isfinite(K)):
-        K, _ = solve_local(system, K)
+    if refine:
+        start = K if np.all(np.isfinite(K)) else np.array([1.0, 1.0, 0.0, 0.0, 0.0])
+        K, _ = _refine(F12, F13, F23, starts(start, image_size))
     return intrinsics_from_K(K), sol
+
+
+_refine = refine  # calibrate's keyword `refine` shadows the function

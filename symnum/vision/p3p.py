@@ -22,7 +22,10 @@ Two solvers behind one interface:
     batch.
 
 Both end with a Gauss–Newton polish of (2.1) and a check of the constraints; a solution that fails the
-check is masked, never returned as valid.
+check is masked, never returned as valid. :func:`poses` with ``method="fast"`` runs one Newton step, the
+pose R = Y X⁻¹ and a cheap upper bound of the constraint violation on every candidate (X⁻¹ and the other
+per-instance quantities computed once and gathered); the few candidates above the tolerance get the full
+polish (three kept steps, a polar step on R, the exact check) before being accepted or masked.
 """
 
 import functools
@@ -180,7 +183,14 @@ def _eigen_route(kernel, a2, b2, c2, p, q, r, x1_from_eigenvalue):
 
 
 def _lambda_twist(a2, b2, c2, p, q, r):
-    """Lambda Twist (Persson & Nordberg 2018), elementwise: up to four real solutions of (2.1)."""
+    """Lambda Twist (Persson & Nordberg 2018), elementwise: up to four real solutions of (2.1).
+
+    Returns
+    -------
+    lam : ndarray (3, 4, N)
+        (PA, PB, PC) of the four candidates (two lines of the degenerate conic × two roots each); NaN
+        where a root is complex.
+    """
     a12, a13, a23 = c2, b2, a2  # |AB|², |AC|², |BC|²
     b12, b13, b23 = -2 * p, -2 * q, -2 * r
     s31, s23, s12 = 1 - q * q, 1 - r * r, 1 - p * p
@@ -190,27 +200,29 @@ def _lambda_twist(a2, b2, c2, p, q, r):
         p2 = 2 * blob * a23 * a13 + a13 * (2 * a12 + a13) * s23 + a23 * (a23 - a12) * s31
         p1 = a23 * (a13 - a23) * s12 - a12 * a12 * s23 - 2 * a12 * (blob * a23 + a13 * s23)
         p0 = a12 * (a12 * s23 - a23 * s12)
-        g = _cubic_root(p2 / p3, p1 / p3, p0 / p3)
+        inv = 1 / p3
+        g = _cubic_root(p2 * inv, p1 * inv, p0 * inv)
         # The degenerate member A of the pencil of conics (rank 2: one eigenvalue is 0).
-        m00, m01, m02 = a23 * (1 - g), a23 * b12 / 2, -a23 * b13 * g / 2
-        m11, m12, m22 = a23 - a12 + a13 * g, b23 * (a13 * g - a12) / 2, g * (a13 - a23) - a12
-        e1, e2, (u0, u1, u2), (v0, v1, v2) = _eig_known_zero(m00, m01, m02, m11, m12, m22)
-        slope = np.sqrt(np.maximum(0.0, -e2 / e1))
-        sols = []  # four (l1, l2, l3) candidates, each component an array (N,)
-        for s in (slope, -slope):
-            w2 = 1 / (s * v0 - u0)
-            w0, w1 = (u1 - s * v1) * w2, (u2 - s * v2) * w2
-            k = 1 / ((a13 - a12) * w1 * w1 - a12 * b13 * w1 - a12)
-            bb = (a13 * b12 * w1 - a12 * b13 * w0 - 2 * w0 * w1 * (a12 - a13)) * k
-            cc = ((a13 - a12) * w0 * w0 + a13 * b12 * w0 + a13) * k
-            for tau in _quadratic_roots(bb, cc):
-                d = a23 / (tau * (b23 + tau) + 1)
-                l2 = np.sqrt(d)
-                l3 = tau * l2
-                sols.append((w0 * l2 + w1 * l3, l2, l3))
-    # three (N, 4) arrays, one per distance: the caller compresses each with one boolean index
-    lam = tuple(np.stack([sol[i] for sol in sols], axis=1) for i in range(3))
-    return lam, np.isfinite(lam[0] + lam[1] + lam[2])
+        m00, m01, m02 = a23 * (1 - g), -a23 * p, a23 * q * g
+        m11, m12, m22 = a23 - a12 + a13 * g, r * (a12 - a13 * g), g * (a13 - a23) - a12
+        e1, e2, u, v = _eig_known_zero(m00, m01, m02, m11, m12, m22)
+        # the two lines of A: directions u ± s v for unit eigenvectors; u, v are not normalised here,
+        # so s carries |u| / |v|
+        slope = np.sqrt(np.maximum(0.0, -e2 / e1) * (_dot(u, u) / _dot(v, v)))
+        s = np.stack([slope, -slope])  # (2, N): both lines at once
+        w2 = 1 / (s * v[0] - u[0])
+        w0, w1 = (u[1] - s * v[1]) * w2, (u[2] - s * v[2]) * w2
+        d13 = a13 - a12
+        k = 1 / ((d13 * w1 - a12 * b13) * w1 - a12)
+        bb = (a13 * b12 * w1 - a12 * b13 * w0 + 2 * d13 * w0 * w1) * k
+        cc = ((d13 * w0 + a13 * b12) * w0 + a13) * k
+        tau = _quadratic_roots(bb, cc)  # (2 roots, 2 lines, N); NaN where complex
+        lam = np.empty((3, 2, 2, len(a2)))
+        np.sqrt(a23 / (tau * (b23 + tau) + 1), out=lam[1])
+        np.multiply(tau, lam[1], out=lam[2])
+        np.multiply(w0, lam[1], out=lam[0])
+        lam[0] += w1 * lam[2]
+    return lam.reshape(3, 4, -1)
 
 
 def _cubic_root(b, c, d, iterations=2):
@@ -219,64 +231,63 @@ def _cubic_root(b, c, d, iterations=2):
     P = c - b * b / 3
     Q = (2 * b * b - 9 * c) * b / 27 + d
     disc = Q * Q / 4 + P * P * P / 27
-    root = np.sqrt(np.maximum(disc, 0.0))
-    u = np.cbrt(-Q / 2 - np.where(Q >= 0, root, -root))  # no cancellation
     with np.errstate(all="ignore"):
-        one = u - np.where(u != 0, P / (3 * u), 0.0)
+        u = np.cbrt(-Q / 2 - np.copysign(np.sqrt(np.maximum(disc, 0.0)), Q))  # no cancellation
+        one = u - P / (3 * u)  # u = 0 only for a triple root (disc = 0: the other branch)
         m = np.sqrt(np.maximum(-P / 3, 0.0))
-        arg = np.clip(np.where(m > 0, -Q / (2 * m**3), 0.0), -1, 1)
+        arg = np.clip(-Q / (2 * np.maximum(m**3, 1e-300)), -1, 1)
         three = 2 * m * np.cos(np.arccos(arg) / 3 - 4 * np.pi / 3)  # leftmost of the three
-    g = np.where(disc > 0, one, three) - b / 3
-    for _ in range(iterations):
-        f = ((g + b) * g + c) * g + d
-        df = (3 * g + 2 * b) * g + c
-        with np.errstate(all="ignore"):
-            step = f / df
-        g = np.where(np.isfinite(step) & (np.abs(step) < 1e-2 * (1 + np.abs(g))), g - step, g)
+        g = np.where(disc > 0, one, three) - b / 3
+        for _ in range(iterations):
+            f = ((g + b) * g + c) * g + d
+            df = (3 * g + 2 * b) * g + c
+            # damped where f' vanishes (a double root), and bounded: the start is already close
+            limit = 1e-2 * (1 + np.abs(g))
+            g -= np.clip(f * df / (df * df + 1e-300), -limit, limit)
     return g
 
 
 def _eig_known_zero(m00, m01, m02, m11, m12, m22):
-    """The two non-zero eigenpairs of a symmetric 3×3 matrix of rank 2, |e1| ≥ |e2|, closed form."""
+    """The two non-zero eigenpairs of a symmetric 3×3 matrix of rank 2, |e1| ≥ |e2|, closed form.
+
+    Eigenvectors (not normalised) are columns of the adjugate of A − eI (rank 1 for a simple e): the
+    column of largest diagonal entry, i.e. the largest one."""
     tr = m00 + m11 + m22
     minors = m00 * m11 - m01 * m01 + m00 * m22 - m02 * m02 + m11 * m22 - m12 * m12
-    x, y = _quadratic_pair(-tr, minors)
-    swap = np.abs(x) < np.abs(y)
-    e1, e2 = np.where(swap, y, x), np.where(swap, x, y)
+    e1, e2 = _quadratic_pair(-tr, minors)  # the first has the larger modulus
     vecs = []
     for e in (e1, e2):
-        # the eigenvector spans the null space of A − eI: the largest cross product of two of its rows
-        rows = ((m00 - e, m01, m02), (m01, m11 - e, m12), (m02, m12, m22 - e))
-        best, size = None, None
-        for i, j in ((0, 1), (0, 2), (1, 2)):
-            v = _cross(rows[i], rows[j])
-            n = _dot(v, v)
-            if best is None:
-                best, size = v, n
-            else:
-                pick = n > size
-                best = tuple(np.where(pick, x, y) for x, y in zip(v, best, strict=True))
-                size = np.where(pick, n, size)
-        with np.errstate(all="ignore"):
-            inv = 1 / np.sqrt(size)
-        vecs.append(tuple(x * inv for x in best))
+        b00, b11, b22 = m00 - e, m11 - e, m22 - e
+        c00, c11, c22 = b11 * b22 - m12 * m12, b00 * b22 - m02 * m02, b00 * b11 - m01 * m01
+        c01, c02, c12 = m02 * m12 - m01 * b22, m01 * m12 - m02 * b11, m01 * m02 - b00 * m12
+        d0, d1, d2 = np.abs(c00), np.abs(c11), np.abs(c22)
+        # blend instead of np.where (3× dearer): c + w (c' − c) is c' to rounding of the larger |c'|
+        one = (d1 > d0).astype(float)
+        col = [y + one * (x - y) for x, y in ((c01, c00), (c11, c01), (c12, c02))]
+        two = (d2 > np.maximum(d0, d1)).astype(float)
+        vecs.append([y + two * (x - y) for x, y in zip((c02, c12, c22), col, strict=True)])
     return e1, e2, vecs[0], vecs[1]
 
 
 def _quadratic_pair(b, c):
-    """Both roots of x² + b x + c, stably (real parts when the discriminant is negative)."""
-    y = np.sqrt(np.maximum(b * b - 4 * c, 0.0))
-    big = -0.5 * (b + np.where(b >= 0, y, -y))
+    """Both roots of x² + b x + c, stably (real parts when the discriminant is negative); the first
+    has the larger modulus."""
+    big = -0.5 * (b + np.copysign(np.sqrt(np.maximum(b * b - 4 * c, 0.0)), b))
     with np.errstate(all="ignore"):
-        small = np.where(big != 0, c / big, 0.0)
-    return big, small
+        return big, c / big
 
 
 def _quadratic_roots(b, c):
-    """Real roots of τ² + b τ + c (NaN where complex)."""
-    x, y = _quadratic_pair(b, c)
-    bad = b * b - 4 * c < 0
-    return np.where(bad, np.nan, x), np.where(bad, np.nan, y)
+    """Real roots of τ² + b τ + c stacked on a new first axis (NaN where complex)."""
+    out = np.empty((2,) + np.shape(b))
+    big = out[0]
+    with np.errstate(all="ignore"):
+        np.sqrt(b * b - 4 * c, out=big)  # NaN when b² < 4c
+        np.copysign(big, b, out=big)
+        big += b
+        big *= -0.5  # the root of larger modulus: no cancellation
+        np.divide(c, big, out=out[1])
+    return out
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -357,10 +368,10 @@ def _solve_flat(a2, b2, c2, p, q, r, method, tol, sort=True):
     defaults = (1.0, 1.0, 1.0, 0.5, 0.5, 0.5)
     vals = [np.where(ok, v, w) for v, w in zip((a2, b2, c2, p, q, r), defaults, strict=True)]
     if method == "fast":
-        lam, mask = _lambda_twist(*vals)
-        mask &= ok[:, None]
-        inst = np.nonzero(mask)[0]  # row-major: the order of lam[i][mask]
-        l1, l2, l3 = (v[mask] for v in lam)
+        lam = _lambda_twist(*vals)
+        flat = np.flatnonzero((np.isfinite(lam.sum(axis=0)) & ok).T)
+        inst, slot = flat >> 2, flat & 3
+        l1, l2, l3 = lam[:, slot, inst]
         par = [v[inst] for v in vals]
         # Lambda Twist's roots are already close: one Newton step, then two more only where the residual
         # is not yet at rounding level (a residual just under `tol` can still fail the pose check)
@@ -515,12 +526,16 @@ def poses(world_points, bearings, *, method="fast", tol=1e-9):
     shape = world.shape[:-2]
     n = int(np.prod(shape, dtype=int))
     world, y = world.reshape(n, 3, 3), y.reshape(n, 3, 3)
-    R = np.full((n, 4, 3, 3), np.nan)
-    T = np.full((n, 4, 3), np.nan)
+    R = np.empty((n, 4, 3, 3))
+    T = np.empty((n, 4, 3))
     mask = np.zeros((n, 4), dtype=bool)
     for start in range(0, n, CHUNK):  # chunks that stay in cache: elementwise passes run ~2× faster
         part = slice(start, start + CHUNK)
-        _poses_chunk(world[part], y[part], method, tol, R[part], T[part], mask[part])
+        R[part], T[part] = np.nan, np.nan  # filled chunk by chunk: still in cache when written
+        if method == "fast":
+            _poses_fast(world[part], y[part], tol, R[part], T[part], mask[part])
+        else:
+            _poses_chunk(world[part], y[part], method, tol, R[part], T[part], mask[part])
     return R.reshape(shape + (4, 3, 3)), T.reshape(shape + (4, 3)), mask.reshape(shape + (4,))
 
 
@@ -550,6 +565,169 @@ def _poses_chunk(world, y, method, tol, R, T, mask):
     R[inst, slot] = np.stack([np.stack(row, axis=-1) for row in rot], axis=-2)[good]
     T[inst, slot] = np.stack(t, axis=-1)[good]
     mask[inst, slot] = True
+
+
+# Rows of the per-instance slab gathered for each candidate root in the "fast" pose path.
+_XINV, _D, _X1, _Y, _PAR = slice(0, 9), slice(9, 15), slice(15, 18), slice(18, 27), slice(27, 33)
+_ROWS = 33
+
+
+def _poses_fast(world, y, tol, R, T, mask):
+    """poses(method="fast") on one chunk, written into R, T, mask: Lambda Twist, one Newton step, the
+    pose and a bound of its constraint violation; candidates above `tol` get the full polish of
+    :func:`_retry` (accepted only if they then pass the exact check).
+
+    Per-instance quantities (X⁻¹, X_1, edge vectors, bearings, parameters of (2.1)) are computed once and
+    gathered per candidate root; :func:`_pose_and_bound` bounds the violation of
+    :func:`pose_residuals` from above without square roots."""
+    n = len(world)
+    X = np.ascontiguousarray(world.transpose(1, 2, 0))  # X[k] = point k, shape (3, n)
+    S = np.empty((_ROWS, n))
+    Y = S[_Y].reshape(3, 3, n)
+    Y[...] = y.transpose(1, 2, 0)
+    with np.errstate(all="ignore"):
+        Y *= 1 / np.sqrt((Y * Y).sum(axis=1, keepdims=True))
+        d = S[_D].reshape(2, 3, n)
+        d12, d13 = np.subtract(X[0], X[1], out=d[0]), np.subtract(X[0], X[2], out=d[1])
+        d23 = X[1] - X[2]
+        a2, b2, c2, p, q, r = S[_PAR]
+        for out, u, v in ((a2, d23, d23), (b2, d13, d13), (c2, d12, d12), (p, Y[0], Y[1]), (q, Y[0], Y[2])):
+            np.einsum("in,in->n", u, v, out=out)
+        np.einsum("in,in->n", Y[1], Y[2], out=r)
+        normal = np.array(_cross(d12, d13))
+        area = np.einsum("in,in->n", normal, normal)
+        # Collinear points leave the rotation about their line free: rejected (relative area test). The
+        # comparisons are False for NaN: non-finite input is rejected too.
+        ok = area > 1e-20 * np.maximum(np.maximum(a2, b2), c2) ** 2
+        ok &= (np.abs(p) < 1) & (np.abs(q) < 1) & (np.abs(r) < 1)
+    lam = _lambda_twist(*S[_PAR])  # garbage where not ok: masked below
+    with np.errstate(all="ignore"):
+        cand = ok & (lam[0] > 0) & (lam[1] > 0) & (lam[2] > 0)  # False for NaN: complex roots
+        # X⁻¹ for X = [d12, d13, normal] (columns): rows d13 × normal, normal × d12, normal, over
+        # |normal|²; after Lambda Twist, so that the slab is still in cache when gathered
+        xinv = S[_XINV].reshape(3, 3, n)
+        xinv[0], xinv[1], xinv[2] = _cross(d13, normal), _cross(normal, d12), normal
+        xinv /= area
+        S[_X1] = X[0]
+    flat = np.flatnonzero(cand.T)  # (instance, slot) pairs in instance order; 2-D nonzero is slower
+    inst, slot = flat >> 2, flat & 3
+    m = len(inst)
+    g = np.empty((_ROWS, m))
+    for row in range(_ROWS):
+        S[row].take(inst, out=g[row], mode="clip")  # "clip": "raise" would copy S[row] first
+    dist = np.empty((3, m))
+    flat = slot * n + inst  # in lam[i], shape (4, n)
+    for i in range(3):
+        lam[i].reshape(-1).take(flat, out=dist[i], mode="clip")
+    _newton_step(dist, g[_PAR])
+    rot, t, bound = _pose_and_bound(dist, g)
+    with np.errstate(invalid="ignore"):
+        good = bound <= min(tol, 0.5)
+    if not good.all():
+        retry = np.nonzero(~good & np.isfinite(dist).all(axis=0))[0]
+        more = _retry(dist[:, retry], g[:, retry], inst[retry], tol)
+        inst, rot, t = inst[good], rot[:, good], t[:, good]
+        if len(more[0]):
+            inst = np.concatenate([inst, more[0]])
+            order = np.argsort(inst, kind="stable")
+            inst = inst[order]
+            rot = np.concatenate([rot, more[1]], axis=1)[:, order]
+            t = np.concatenate([t, more[2]], axis=1)[:, order]
+    pos = 4 * inst + _slots(inst)  # valid solutions first
+    R.reshape(-1, 9)[pos] = rot.T
+    T.reshape(-1, 3)[pos] = t.T
+    mask.reshape(-1)[pos] = True
+
+
+def _newton_step(dist, par):
+    """One Newton step on (2.1), in place on dist = (PA, PB, PC) of shape (3, M)."""
+    a2, b2, c2, p, q, r = par
+    l1, l2, l3 = dist
+    with np.errstate(all="ignore"):
+        j11, j12 = l1 - p * l2, l2 - p * l1  # halves of the Jacobian entries
+        j21, j23 = l1 - q * l3, l3 - q * l1
+        j32, j33 = l2 - r * l3, l3 - r * l2
+        # (2.1) through the same products: f1 = l1 (l1 − p l2) + l2 (l2 − p l1) − c², ...
+        f1, f2, f3 = l1 * j11 + l2 * j12 - c2, l1 * j21 + l3 * j23 - b2, l2 * j32 + l3 * j33 - a2
+        inv = 0.5 / (-j11 * j23 * j32 - j12 * j21 * j33)
+        l1 -= (-j23 * j32 * f1 - j12 * j33 * f2 + j12 * j23 * f3) * inv
+        l2 -= (-j21 * j33 * f1 + j11 * j33 * f2 - j11 * j23 * f3) * inv
+        l3 -= (j21 * j32 * f1 - j11 * j32 * f2 - j12 * j21 * f3) * inv
+
+
+def _pose_and_bound(dist, g):
+    """R = Y X⁻¹ (Lambda Twist), t = λ_1 y_1 − R X_1, and an upper bound of :func:`pose_residuals` at
+    (R, t), up to the rounding of R X_i + t (of order ε (|X_i| + |t|) / λ_i).
+
+    With e_1 = λ_1y_1 − λ_2y_2, e_2 = λ_1y_1 − λ_3y_3, d_1 = X_1 − X_2, d_2 = X_1 − X_3: R X_1 + t = λ_1 y_1,
+    R X_2 + t − λ_2 y_2 = −(R d_1 − e_1) and R X_3 + t − λ_3 y_3 = −(R d_2 − e_2); with
+    |unit(v) − y| ≤ 2|v − λy|/λ for a unit y, the reprojection part is at most
+    2√3 max(|R d_1 − e_1|_∞ / λ_2, |R d_2 − e_2|_∞ / λ_3) (which also keeps every point in front when
+    < 1). det R > 0 by construction (det R = |e_1 × e_2|² / |d_1 × d_2|²), so ‖RᵀR − I‖_max ≤ ε gives
+    |det R − 1| ≤ 4.5ε + O(ε²): the orthogonality part counts 5ε.
+
+    Returns rot (9, M) row-major, t (3, M), bound (M,) (NaN where anything is not finite)."""
+    m = dist.shape[1]
+    y = g[_Y].reshape(3, 3, m)
+    xinv = g[_XINV].reshape(3, 3, m)
+    with np.errstate(all="ignore"):
+        cam = dist[:, None] * y  # λ_k y_k
+        e = np.empty((3, 3, m))  # columns of the camera-side matrix: e1, e2, e1 × e2
+        np.subtract(cam[0], cam[1], out=e[0])
+        np.subtract(cam[0], cam[2], out=e[1])
+        _cross_into(e[0], e[1], e[2])
+        rot = e[0][:, None] * xinv[0]  # (3, 3, M): R_ij = Σ_k e_k,i (X⁻¹)_kj
+        tmp = np.empty_like(rot)
+        for k in (1, 2):
+            rot += np.multiply(e[k][:, None], xinv[k], out=tmp)
+        col = rot.transpose(1, 0, 2)  # col[j] = column j of R, (3, M)
+        x1, d = g[_X1], g[_D].reshape(2, 3, m)
+        t = col[0] * x1[0]
+        t += col[1] * x1[1]
+        t += col[2] * x1[2]
+        np.subtract(cam[0], t, out=t)
+        worst = np.zeros(m)
+        for j in range(2):
+            w = col[0] * d[j, 0]
+            w += col[1] * d[j, 1]
+            w += col[2] * d[j, 2]
+            w -= e[j]
+            np.abs(w, out=w)
+            np.maximum(worst, np.maximum(np.maximum(w[0], w[1]), w[2]) / dist[j + 1], out=worst)
+        worst *= 2 * np.sqrt(3.0)
+        orth = np.zeros(m)
+        for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)):
+            gram = col[i] * col[j]
+            gram = gram[0] + gram[1] + gram[2] - (i == j)
+            np.maximum(orth, np.abs(gram, out=gram), out=orth)  # NaN propagates: it fails the test
+        np.maximum(worst, 5 * orth, out=worst)
+    return rot.reshape(9, m), t, worst
+
+
+def _cross_into(u, v, out):
+    np.multiply(u[1], v[2], out=out[0])
+    out[0] -= u[2] * v[1]
+    np.multiply(u[2], v[0], out=out[1])
+    out[1] -= u[0] * v[2]
+    np.multiply(u[0], v[1], out=out[2])
+    out[2] -= u[1] * v[0]
+
+
+def _retry(dist, g, inst, tol):
+    """The full polish for candidates that failed the quick check: three Newton steps kept where they
+    lower the residual, the (2.1) residual test, R with a polar step, and the exact constraint check."""
+    l1, l2, l3, res = _gauss_newton(*dist, *g[_PAR], steps=3)
+    with np.errstate(invalid="ignore"):
+        keep = (res <= 1e-8) & (l1 > 0) & (l2 > 0) & (l3 > 0)
+    g, inst = g[:, keep], inst[keep]
+    d, x1 = g[_D].reshape(2, 3, -1), g[_X1]
+    X = [tuple(x1), tuple(x1[i] - d[0, i] for i in range(3)), tuple(x1[i] - d[1, i] for i in range(3))]
+    Y = [tuple(g[_Y].reshape(3, 3, -1)[k]) for k in range(3)]
+    rot, t = _align((l1[keep], l2[keep], l3[keep]), X, Y)
+    with np.errstate(invalid="ignore"):
+        good = _violation(rot, t, X, Y, behind_check=not tol < 1) <= tol
+    rot = np.array([rot[i][j][good] for i in range(3) for j in range(3)])
+    return inst[good], rot, np.array([c[good] for c in t])
 
 
 def _align(lam, X, Y):

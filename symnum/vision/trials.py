@@ -41,6 +41,47 @@ def fundamental_trial(rng, err, method):
     return row
 
 
+def standard_views(rng, n_points=100, baseline=30.0, distance=2.0, intrinsics=camera.THESIS_INTRINSICS):
+    """A textbook three-view set-up: `n_points` points uniform in a unit cube, three cameras at `distance`
+    from its centre looking at it, the second and third rotated away from the first by `baseline` degrees
+    (±20 %) about random axes, with a random roll; same intrinsics (the thesis camera by default).
+
+    Unlike :func:`symnum.vision.camera.synthetic_views` (an 80-unit target seen from 600: nearly affine
+    cameras, where Kruppa's equations break down under noise), perspective effects are strong.
+
+    Returns
+    -------
+    P : ndarray (3, 3, 4), X : ndarray (n_points, 3)
+
+    Examples
+    --------
+    >>> P, X = standard_views(np.random.default_rng(0))
+    >>> P.shape, X.shape
+    ((3, 3, 4), (100, 3))
+    >>> bool(np.all(np.abs(camera.project(P[0], X) - 256) < 1000))  # the cube spans most of the view
+    True
+    """
+    from scipy.spatial.transform import Rotation
+
+    A = camera.intrinsic_matrix(*intrinsics)
+    X = rng.uniform(-0.5, 0.5, (n_points, 3))
+    first = np.array([0.0, 0.0, -1.0])
+    dirs = [first]
+    for _ in range(2):
+        axis = rng.standard_normal(3)
+        axis -= (axis @ first) * first
+        axis /= np.linalg.norm(axis)
+        angle = np.radians(baseline) * rng.uniform(0.8, 1.2)
+        dirs.append(Rotation.from_rotvec(axis * angle).as_matrix() @ first)
+    P = []
+    for d in dirs:
+        roll = rng.uniform(-0.6, 0.6)
+        up = np.array([np.sin(roll), np.cos(roll), 0.3 * rng.standard_normal()])
+        R, t = camera.look_at(distance * d, rng.uniform(-0.1, 0.1, 3), up)
+        P.append(camera.projection_matrix(A, R, t))
+    return np.array(P), X
+
+
 def kruppa_trial(rng, noise, model="pixel", method="macaulay", refine=False, f_method="Svd"):
     """One Table 2.4 row draw: three views, Kruppa system, solved; noise on the image points (`pixel`,
     std in pixels) or relative noise on the equation coefficients (`coefficient`).
@@ -85,4 +126,38 @@ def kruppa_trial(rng, noise, model="pixel", method="macaulay", refine=False, f_m
         # a complex / non-positive-definite K is no camera: its error counts as infinite
         "err_alpha_u": float(abs(cam.alpha_u / truth[0] - 1)) if cam.valid else np.inf,
         "err_alpha_v": float(abs(cam.alpha_v / truth[1] - 1)) if cam.valid else np.inf,
+    }
+
+
+def self_calibration_trial(rng, sigma, setup="standard", f_method="Svd"):
+    """One three-view self-calibration at pixel noise `sigma`: :func:`symnum.vision.kruppa.calibrate`
+    (given the 512×512 image size), the Macaulay null vector alone, and the floor of Kruppa's equations
+    (least squares on the scale-free residuals started at the true K).
+
+    `setup` is "standard" (:func:`standard_views`) or "thesis" (the two-grid target of Table 2.4).
+    Errors are relative focal-length errors |α_u / α_u* − 1|, infinite when K is not a camera.
+
+    Examples
+    --------
+    >>> row = self_calibration_trial(np.random.default_rng(0), 0.0)
+    >>> row["valid"], row["err_calibrate"] < 1e-6, row["err_floor"] < 1e-6
+    (True, True, True)
+    """
+    if setup == "standard":
+        P, X = standard_views(rng)
+    else:
+        P, _, X = _views(3)
+    pix = [camera.add_noise(camera.project(p, X), sigma, rng) for p in P]
+    Fs = [epipolar.estimate(pix[i], pix[j], method=f_method) for i, j in PAIRS]
+    cam, sol = kruppa.calibrate(*Fs, image_size=(512, 512))
+    au = camera.THESIS_INTRINSICS[0]
+
+    def err(c):
+        return float(abs(c.alpha_u / au - 1)) if c.valid else np.inf
+
+    return {
+        "valid": bool(cam.valid),
+        "err_calibrate": err(cam),
+        "err_null_vector": err(camera.intrinsics_from_K(sol.K)),
+        "err_floor": err(camera.intrinsics_from_K(kruppa.refine(*Fs, [camera.THESIS_K])[0])),
     }

@@ -4,7 +4,7 @@ import itertools
 
 import numpy as np
 
-from symnum.vision import camera, epipolar, kruppa
+from symnum.vision import camera, epipolar, kruppa, trials
 
 PAIRS = ((0, 1), (0, 2), (1, 2))
 
@@ -107,3 +107,78 @@ def test_calibrate_noise_free_and_reports_invalid():
     junk = [epipolar.normalize_f(rng.standard_normal((3, 3))) for _ in range(3)]
     cam, _ = kruppa.calibrate(*junk, refine=False)
     assert bool(cam.valid) or (np.isnan(cam.alpha_u) and cam.reason != "")
+
+
+def _noisy_fs(P, X, sigma, rng):
+    pix = [camera.add_noise(camera.project(p, X), sigma, rng) for p in P]
+    return [epipolar.estimate(pix[i], pix[j], "Svd") for i, j in PAIRS]
+
+
+def _focal_error(K):
+    cam = camera.intrinsics_from_K(K)
+    return abs(cam.alpha_u / camera.THESIS_INTRINSICS[0] - 1) if cam.valid else np.inf
+
+
+def test_scale_free_residuals_vanish_at_truth_and_jacobian():
+    Fs, _, truth = _setup()
+    maps = [kruppa._pair_maps(F) for F in Fs]
+    x = kruppa._a_from_k(truth)
+    r, J = kruppa._scale_free_residuals(maps, x)
+    assert np.abs(r).max() < 1e-10 and J.shape == (18, 5)
+    # K = A Aᵀ round trip, and the analytic Jacobian against central differences
+    assert np.allclose(kruppa._k6_from_a(x)[0][kruppa._AFFINE], truth, rtol=1e-12)
+    x2 = x * (1 + 0.01 * np.arange(1, 6))
+    h = np.full(5, 1e-2)  # pixels: x is of order 1e-1..1e3, and finer steps drown in rounding
+    fd = np.stack(
+        [
+            (
+                kruppa._scale_free_residuals(maps, x2 + h[i] * np.eye(5)[i])[0]
+                - kruppa._scale_free_residuals(maps, x2 - h[i] * np.eye(5)[i])[0]
+            )
+            / (2 * h[i])
+            for i in range(5)
+        ],
+        axis=1,
+    )
+    J2 = kruppa._scale_free_residuals(maps, x2)[1]
+    assert (np.abs(J2 - fd).max(axis=0) < 1e-6 * np.abs(J2).max(axis=0)).all()  # per unknown (scales differ)
+
+
+def test_refine_noise_free_from_image_centre_is_exact():
+    Fs, _, truth = _setup()
+    K, sumsq = kruppa.refine(*Fs, kruppa.starts(truth, (512, 512))[1:])  # not from the root itself
+    assert np.abs(K / truth - 1).max() < 1e-7 and sumsq < 1e-20
+
+
+def test_calibrate_reaches_the_kruppa_floor_standard_setup():
+    """At σ = 0.5 px on the standard set-up, calibrate's multi-start ends at a residual no larger than the
+    local minimum next to the true K (least squares started at the truth: the best any solver of the
+    scale-free Kruppa residuals can aim for), and that floor is itself above 1 % (median of 5 trials)."""
+    rng = np.random.default_rng(0)
+    truth = _setup()[2]
+    floor = []
+    for _ in range(5):
+        P, X = trials.standard_views(rng)
+        Fs = _noisy_fs(P, X, 0.5, rng)
+        cam, sol = kruppa.calibrate(*Fs, image_size=(512, 512))
+        K, sumsq = kruppa.refine(*Fs, kruppa.starts(sol.K, (512, 512)))
+        assert np.allclose(camera.intrinsics_from_K(K).as_tuple(), cam.as_tuple())  # what calibrate does
+        K_truth, sumsq_truth = kruppa.refine(*Fs, [truth])
+        assert sumsq <= sumsq_truth * (1 + 1e-6)
+        floor.append(_focal_error(K_truth))
+    assert np.median(floor) > 0.01  # the ≤ 1 % target is out of reach of Kruppa's equations here
+
+
+def test_thesis_setup_floor_under_noise():
+    """The thesis set-up (80-unit target seen from 600: nearly affine cameras): exact without noise, but at
+    σ = 0.5 px even least squares started at the true K ends ≥ 10 % away (or not a camera), on both the
+    thesis quadrics and the scale-free residuals."""
+    P, _, _ = camera.synthetic_views(3)
+    X = camera.calibration_target()
+    truth = _setup()[2]
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        Fs = _noisy_fs(P, X, 0.5, rng)
+        system = kruppa.balance(kruppa.three_view_system(*Fs))
+        assert _focal_error(kruppa.solve_local(system, truth)[0]) > 0.1
+        assert _focal_error(kruppa.refine(*Fs, [truth])[0]) > 0.1

@@ -231,3 +231,51 @@ def test_check8_D_singular_exactly_on_diamond():
     for alpha, beta in rng.uniform(5, 175, (20, 2)):
         if min(abs(abs(alpha - beta) - 45), abs(alpha + beta - 45), abs(alpha + beta - 315)) > 2:
             assert cond_d(alpha, beta) < 1e8
+
+
+def _fast_candidates(n, seed, noise):
+    """Lambda Twist candidates of the fast pose path, gathered as in p3p._poses_fast, with relative noise
+    on the distances (so that most violate the constraints)."""
+    world, y, _, _ = p3p.random_instances(n, seed)
+    captured = {}
+    original = p3p._pose_and_bound
+
+    def spy(dist, g):
+        captured["dist"], captured["g"] = dist.copy(), g.copy()
+        return original(dist, g)
+
+    p3p._pose_and_bound = spy
+    try:
+        p3p.poses(world, y)
+    finally:
+        p3p._pose_and_bound = original
+    dist, g = captured["dist"], captured["g"]
+    dist *= 1 + noise * np.random.default_rng(seed).standard_normal(dist.shape)
+    return dist, g
+
+
+def test_fast_bound_is_an_upper_bound_of_the_violation():
+    """The cheap check of the fast path never underestimates pose_residuals (so nothing it accepts
+    violates the constraints by more than the tolerance)."""
+    for noise in (0.0, 1e-9, 1e-6, 1e-3):
+        dist, g = _fast_candidates(2000, 4, noise)
+        rot, t, bound = p3p._pose_and_bound(dist, g)
+        m = dist.shape[1]
+        d, x1, yk = g[p3p._D].reshape(2, 3, m), g[p3p._X1], g[p3p._Y].reshape(3, 3, m)
+        world = np.stack([x1, x1 - d[0], x1 - d[1]]).transpose(2, 0, 1)  # (M, 3 points, 3)
+        viol = p3p.pose_residuals(rot.T.reshape(m, 3, 3), t.T, world, yk.transpose(2, 0, 1))
+        small = bound < 0.5  # where the bound claims the pose is (nearly) valid
+        assert small.mean() > 0.9
+        # up to the rounding of R X_i + t, of order ε (|X_i| + |t|) / λ_i (large for points near P)
+        size = np.abs(world).max(axis=(1, 2)) + np.abs(t).max(axis=0)
+        rounding = 1e-14 * (1 + size / dist.min(axis=0))
+        assert np.all(viol[small] <= bound[small] * (1 + 1e-9) + rounding[small])
+
+
+def test_fast_retry_path_keeps_the_guarantees(monkeypatch):
+    """Without the Newton step most candidates fail the cheap check and take the full polish: the true
+    pose is still found and no returned pose violates the constraints."""
+    monkeypatch.setattr(p3p, "_newton_step", lambda dist, par: None)
+    world, y, R, t = p3p.random_instances(5000, 6)
+    found, viol = _pose_success("fast", world, y, R, t)
+    assert found >= 0.999 and viol <= 1e-8
