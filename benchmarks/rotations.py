@@ -6,10 +6,16 @@ rotations per n, ``--repeat`` the interleaved timing rounds). Prints time per ro
 the rounds), the speed-up over the scipy loop measured within each round (min and median), worst and
 median reconstruction error ‖R − Π R_i‖_F; then the worst error per method on the adversarial set
 (equal, isoclinic, right-isoclinic, close, near-π, π).
-clifford's invariant_decomposition works on multivectors one at a time: it runs on fewer rotations
-(``--clifford-count``, default 200) and its time per rotation is reported from those. It is not in the PyPI
-release of clifford (1.5.1), so with a PyPI install there is no external baseline for it, nor for the rotor
-exp/log of :mod:`symnum.rotations.logexp` (timed last, against the matrix route scipy.linalg.expm/logm).
+clifford's invariant_decomposition (``rotor_split``, Roelfs & De Keninck's closed-form split) works on
+multivectors one at a time: it runs on fewer rotations (``--clifford-count``, default 200) and its time per
+rotation is reported from those. It is in no PyPI release of clifford (1.5.1 is the latest), so when it is not
+importable the benchmark runs :func:`symnum.rotations.baselines.invariant_split_rotation`, a float64
+re-implementation of that code, labelled "clifford algorithm, symnum re-implementation"; it builds dense
+``2^n`` tables, so it runs for ``n <= --clifford-max-n`` (default 8). Its columns: ``refused`` (clifford's
+``|det| < 1e-12`` refusal of the left inverse), the worst error by clifford's own path (rotor product back to
+a matrix), the worst error with each factor taken as one planar rotation (what ``decompose().error``
+measures), and the same two without the refusal (``det_check=False``). There is no external baseline for the
+rotor exp/log of :mod:`symnum.rotations.logexp` (timed last, against scipy.linalg.expm/logm).
 """
 
 import argparse
@@ -20,6 +26,7 @@ import numpy as np
 import scipy.linalg
 
 from symnum.rotations import adversarial_rotations, decompose, random_rotations
+from symnum.rotations.baselines import invariant_split_rotation
 from symnum.rotations.decompose import schur_one
 
 
@@ -82,6 +89,46 @@ def _clifford_rotor(layout, e, m):
     return out
 
 
+REIMPLEMENTATION = "clifford algorithm, symnum re-implementation"
+
+
+def clifford_available():
+    try:
+        from clifford.invariant_decomposition import rotor_split  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _worst(err):
+    """Worst finite error and the count of non-finite ones (refused, NaN or overflow)."""
+    bad = ~np.isfinite(err)
+    return (np.max(err[~bad]) if (~bad).any() else np.nan), int(bad.sum())
+
+
+def reimplementation_cells(r, faithful=None):
+    """Worst errors of the re-implementation: clifford's code, then without its determinant refusal.
+
+    Returns the text cells and whether the baseline exceeds 1e-8 on ``r`` (a refusal counts as exceeding).
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # overflow in the degenerate splits is part of what is measured
+        faithful = invariant_split_rotation(r) if faithful is None else faithful
+        plain = invariant_split_rotation(r, det_check=False)
+    rotor, _ = _worst(faithful.rotor_error)
+    planes, _ = _worst(faithful.error)
+    rotor_p, bad_rp = _worst(plain.rotor_error)
+    planes_p, bad_pp = _worst(plain.error)
+    exceeds = bool(
+        faithful.failed.any() or not np.nanmax(np.r_[faithful.error, faithful.rotor_error]) <= 1e-8
+    )
+    cells = (
+        f"refused {int(faithful.failed.sum()):>3}/{len(r)} rotor {rotor:7.1e} planes {planes:7.1e}"
+        f" | no det test: rotor {rotor_p:7.1e} planes {planes_p:7.1e} (non-finite {max(bad_rp, bad_pp)})"
+    )
+    return cells, exceeds
+
+
 def timed(func, *args):
     start = time.perf_counter()
     out = func(*args)
@@ -105,6 +152,11 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--count", type=int, default=10_000)
     parser.add_argument("--clifford-count", type=int, default=200)
+    parser.add_argument("--clifford-max-n", type=int, default=8, help="largest n for the re-implementation")
+    parser.add_argument("--adversarial-count", type=int, default=200, help="rotations per kind and n")
+    parser.add_argument(
+        "--baseline-adversarial-count", type=int, default=50, help="of those, for the baseline"
+    )
     parser.add_argument("--dims", type=int, nargs="+", default=[4, 8, 12])
     parser.add_argument("--repeat", type=int, default=7, help="interleaved timing rounds per n")
     args = parser.parse_args()
@@ -129,19 +181,25 @@ def main():
             funcs[name] = lambda r=r, m=method: decompose(r, m, beta=0)
         funcs["(schur only, no planes)"] = lambda r=r: [scipy.linalg.schur(m, output="real") for m in r]
         times = interleaved(funcs, args.repeat)
-        try:
-            sub = r[: args.clifford_count]
+        sub = r[: args.clifford_count]
+        baseline_line = None
+        if clifford_available():
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    err_c, t_c = timed(clifford_errors, sub)
+                name = f"clifford invariant_decomp ({len(sub)})"
+                errs[name], times[name] = err_c, np.array([t_c * len(r) / len(sub)])
+            except Exception as exc:  # noqa: BLE001 - report, do not stop the benchmark
+                print(f"{n:>3} clifford failed: {type(exc).__name__}: {exc}")
+        elif n <= args.clifford_max_n:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                err_c, t_c = timed(clifford_errors, sub)
-            name = f"clifford invariant_decomp ({len(sub)})"
-            errs[name], times[name] = err_c, np.array([t_c * len(r) / len(sub)])
-        except ImportError as exc:
-            print(
-                f"{n:>3} clifford baseline unavailable ({exc}): invariant_decomposition is not in PyPI 1.5.1"
-            )
-        except Exception as exc:  # noqa: BLE001 - report, do not stop the benchmark
-            print(f"{n:>3} clifford failed: {type(exc).__name__}: {exc}")
+                split, t_c = timed(invariant_split_rotation, sub)
+            cells, _ = reimplementation_cells(sub, split)
+            baseline_line = f"{n:>3} {REIMPLEMENTATION} ({len(sub)}): {1e6 * t_c / len(sub):.0f} us; {cells}"
+        else:
+            baseline_line = f"{n:>3} {REIMPLEMENTATION}: not run (n > --clifford-max-n, dense 2^n tables)"
         loop = times["scipy.linalg.schur loop"]
         for name, t in times.items():
             us = 1e6 * t / len(r)
@@ -152,20 +210,38 @@ def main():
                 f"{n:>3} {name:<30} {us.min():8.2f} {np.median(us):9.2f} {cells}"
                 f" {ratio.min():11.1f}x {np.median(ratio):6.1f}x {loop.min() / t.min():8.1f}x"
             )
-    print("\nadversarial set (200 of each kind per n): worst reconstruction error")
+        if baseline_line:
+            print(baseline_line)
+    baseline = "clifford invariant_decomposition" if clifford_available() else REIMPLEMENTATION
+    print(
+        f"\nadversarial set ({args.adversarial_count} of each kind per n, the first"
+        f" {args.baseline_adversarial_count} for the baseline: {baseline}): worst reconstruction error;"
+        " target: ours <= 1e-12 where the baseline exceeds 1e-8 (a refusal counts as exceeding)"
+    )
     for n in args.dims:
-        adv = adversarial_rotations(n, 200, np.random.default_rng(n))
+        adv = adversarial_rotations(n, args.adversarial_count, np.random.default_rng(n))
         for kind, r in adv.items():
-            cells = [f"{kind:<16}", f"schur {decompose(r, 'schur').error.max():.1e}",
-                     f"ga {decompose(r, 'ga', beta=0).error.max():.1e}"]  # fmt: skip
-            try:
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore")
-                    cells.append(f"clifford {clifford_errors(r[:50]).max():.1e}")
-            except ImportError:
-                cells.append("clifford n/a")
-            except Exception as exc:  # noqa: BLE001
-                cells.append(f"clifford failed ({type(exc).__name__})")
+            schur, ga = decompose(r, "schur").error.max(), decompose(r, "ga", beta=0).error.max()
+            ours = max(schur, ga)
+            cells = [f"{kind:<16}", f"schur {schur:.1e}", f"ga {ga:.1e}"]
+            sub, exceeds = r[: args.baseline_adversarial_count], None
+            if clifford_available():
+                try:
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore")
+                        worst = clifford_errors(sub).max()
+                    cells.append(f"clifford {worst:.1e}")
+                    exceeds = not worst <= 1e-8
+                except Exception as exc:  # noqa: BLE001
+                    cells.append(f"clifford failed ({type(exc).__name__})")
+                    exceeds = True
+            elif n <= args.clifford_max_n:
+                text, exceeds = reimplementation_cells(sub)
+                cells.append(text)
+            else:
+                cells.append("baseline not run (n > --clifford-max-n)")
+            if exceeds:
+                cells.append("target " + ("met" if ours <= 1e-12 else "NOT met"))
             print(f"{n:>3} " + "  ".join(cells))
     logexp_timings(args.dims, min(args.count, 1000))
 
@@ -178,7 +254,10 @@ def logexp_timings(dims, count):
     print(
         f"\nrotor exp/log ({count} random bivectors, rotation angles < pi); no external GA baseline exists:"
     )
-    print("clifford.invariant_decomposition is not in the PyPI release (1.5.1)")
+    print(
+        "clifford.invariant_decomposition is not in the PyPI release (1.5.1); its exp/log are not"
+        " re-implemented here"
+    )
     rng = np.random.default_rng(1)
     for n in [d for d in dims if d <= 8]:
         alg = Algebra(n)

@@ -7,8 +7,11 @@
 - :func:`kabsch`: the SVD (Watson's initialisation, Kabsch form), the least-squares rotation.
 - :func:`cheng1`, :func:`cheng2`: the two 3D clinical methods of Cheng (2000, 2004): swing and twist,
   longitude and latitude changes.
+- :func:`invariant_split_rotation`: the invariant decomposition by rotor split (Roelfs & De Keninck), a
+  re-implementation of ``clifford.invariant_decomposition.rotor_split``, which no PyPI release contains.
 """
 
+from dataclasses import dataclass
 from math import comb
 
 import numpy as np
@@ -325,3 +328,297 @@ def cheng2(a, b):
 def _spherical(v):
     """Longitude about X and polar angle from X of unit vectors (Cheng 2004's coordinates)."""
     return np.arctan2(v[..., 2], v[..., 1]), np.arccos(np.clip(v[..., 0], -1.0, 1.0))
+
+
+# --- the invariant decomposition of a rotor, as the `clifford` package implements it ----------------------
+CLIFFORD_EPS = 1e-12  # clifford._settings._eps: its zero test for W_m and its singularity test for D
+
+
+@dataclass
+class InvariantSplit:
+    """Result of :func:`invariant_split_rotation` for a batch of rotation matrices.
+
+    Attributes
+    ----------
+    angles : ndarray, shape ``batch + (k,)``
+        Angle of each factor, ``2 atan2(‖⟨R_i⟩_2‖, ⟨R_i⟩_0)`` (NaN where the split failed); zero for the
+        factors lost when trailing ``W_m`` vanish.
+    planes : ndarray, shape ``batch + (k, 2, n)``
+        Orthonormal pair ``(u, v)`` of each factor (its bivector's dominant plane, rotating ``u → v``).
+    factors : list
+        Per rotation, the list of rotor factors ``R_i`` as complex arrays over the even blades
+        (``even_masks``), or None where the split failed.
+    rotor_error : ndarray, shape ``batch``
+        ``‖R − M(Π R_i)‖_F``: the rotor product back to a matrix, clifford's reconstruction path.
+    error : ndarray, shape ``batch``
+        ``‖R − Π plane_rotation(u_i, v_i, θ_i)‖_F``: each factor taken as one planar rotation, as
+        :meth:`symnum.rotations.Decomposition.reconstruct` does (it also sees non-simple factors).
+    rotor_input_error : ndarray, shape ``batch``
+        ``‖R − M(rotor)‖_F`` for the input rotor built by :func:`symnum.algebra.matrix_to_rotor`, to tell
+        the split's error from the rotor construction's.
+    failed : ndarray of bool, shape ``batch``
+        Where clifford's code raises (``ValueError: multivector has no left-inverse``).
+    even_masks : ndarray
+    """
+
+    angles: np.ndarray
+    planes: np.ndarray
+    factors: list
+    rotor_error: np.ndarray
+    error: np.ndarray
+    rotor_input_error: np.ndarray
+    failed: np.ndarray
+    even_masks: np.ndarray
+
+    def reconstruct(self):
+        """``Π plane_rotation(u_i, v_i, θ_i)``, shape ``batch + (n, n)`` (NaN where the split failed)."""
+        from .decompose import plane_rotation
+
+        f = plane_rotation(self.planes[..., 0, :], self.planes[..., 1, :], self.angles)
+        out = np.broadcast_to(np.eye(f.shape[-1]), f.shape[:-3] + f.shape[-2:]).copy()
+        for i in range(f.shape[-3]):
+            out = out @ f[..., i, :, :]
+        return out
+
+
+class _DenseAlgebra:
+    """Dense Euclidean ``Cl(n)``: coefficient arrays indexed by blade bitmask, products by sign tables."""
+
+    def __init__(self, n):
+        size = 1 << n
+        masks = np.arange(size)
+        self.n, self.size = n, size
+        self.grade = np.array([bin(m).count("1") for m in range(size)])
+        # e_A e_B = sign(A, B) e_{A xor B} (Euclidean: repeated factors square to +1)
+        self.sign = np.array([[_reorder_sign(a, b) for b in range(size)] for a in range(size)], float)
+        self.xor = masks[:, None] ^ masks[None, :]
+        self.left_sign = self.sign[self.xor, masks[None, :]]  # L_x[C, B] = sign(C^B, B) x[C^B]
+        self.even = masks[self.grade % 2 == 0]
+        self.even_pos = {int(m): i for i, m in enumerate(self.even)}
+        exor = self.even[:, None] ^ self.even[None, :]
+        self.even_index = np.array([[self.even_pos[int(c)] for c in row] for row in exor])
+        self.even_sign = self.sign[exor, self.even[None, :]]
+        self.reverse_sign = (-1.0) ** (self.grade * (self.grade - 1) // 2)
+
+    def left(self, x):
+        """Matrix of ``y ↦ x y`` on the even subalgebra (``x`` even, shape ``(2^{n−1},)``)."""
+        return self.even_sign * x[self.even_index]
+
+    def mul(self, x, y):
+        return self.left(x) @ y
+
+    def full(self, x):
+        out = np.zeros(self.size, dtype=x.dtype)
+        out[self.even] = x
+        return out
+
+    def to_matrix(self, rotor):
+        """``M_ij = ⟨R e_j R̃⟩_{e_i}``, clifford's ``(R*e_j*~R | e_i)`` (no division by ``R R̃``)."""
+        r = self.full(rotor)
+        left_r = self.left_sign * r[self.xor]
+        rev = self.reverse_sign * r
+        cols = []
+        for j in range(self.n):
+            r_ej = left_r[:, 1 << j]  # R e_j: the column of e_j in R's left-multiplication matrix
+            image = (self.left_sign * r_ej[self.xor]) @ rev
+            cols.append(image[[1 << i for i in range(self.n)]])
+        return np.stack(cols, -1)
+
+
+def _reorder_sign(a, b):
+    """Sign of ``e_A e_B`` in Euclidean ``Cl(n)``: ``(−1)^{#{(x, y): x ∈ A, y ∈ B, x > y}}``."""
+    a >>= 1
+    count = 0
+    while a:
+        count += bin(a & b).count("1")
+        a >>= 1
+    return -1 if count & 1 else 1
+
+
+_DENSE = {}
+
+
+def _dense(n):
+    if n not in _DENSE:
+        _DENSE[n] = _DenseAlgebra(n)
+    return _DENSE[n]
+
+
+def _split_one(alg, rotor, det_check):
+    """clifford's ``rotor_split(R)`` on one even coefficient array; raises ValueError as clifford does."""
+    grade = alg.grade[alg.even]
+    k = alg.n // 2
+    w = [np.where(grade == 2 * m, rotor, 0).astype(complex) for m in range(k + 1)]  # W_m = ⟨R⟩_{2m}
+    while len(w) > 1 and np.linalg.norm(w[-1]) <= CLIFFORD_EPS:  # trailing zero W_m: k drops
+        w.pop()
+    k = len(w) - 1
+    r = k // 2
+    # ⟨W_m²⟩_0 (−1)^{k−m}, highest power first: the polynomial whose roots are λ_i = t_i² (t_i = R_i's part)
+    coeffs = np.array([alg.mul(wm, wm)[0] * (-1) ** (k - m) for m, wm in enumerate(w)])
+    roots = np.roots(coeffs)
+    order = sorted(roots, key=lambda v: -v)  # numpy's complex order: by real part, then imaginary part
+    ts = [_single_split(alg, w, lam, r, k, det_check) for lam in order[:-1]]
+    factors = []
+    for t in ts:
+        f = t.copy()
+        f[0] += 1  # 1 + t_i
+        n2 = alg.mul(f, alg.reverse_sign[alg.even] * f)[0]
+        f = f / np.sqrt(abs(n2)) if np.isreal(n2) else f / np.sqrt(n2)
+        factors.append(f)
+    product = np.zeros_like(rotor, dtype=complex)
+    product[0] = 1
+    for f in factors:
+        product = alg.mul(product, f)
+    factors.append(alg.mul(rotor.astype(complex), _left_inverse(alg, product, det_check)))  # R P^{-1}
+    return factors, order
+
+
+def _single_split(alg, w, lam, r, k, det_check):
+    """``t_i = N D^{-1}`` (Roelfs & De Keninck's split formula, ``r = ⌊k/2⌋``).
+
+    Even ``k``: ``N = Σ_j W_{2j} λ^{r−j}``, ``D = Σ_j W_{2j+1} λ^{r−j−1}``; odd ``k``:
+    ``N = Σ_j W_{2j+1} λ^{r−j}``, ``D = Σ_j W_{2j} λ^{r−j}``. E.g. ``k = 2``: ``N = λ_1 + t_1 t_2 = t_1 D``.
+    """
+    if k % 2 == 0:
+        num = sum(w[2 * j] * lam ** (r - j) for j in range(len(w[::2])))
+        den = sum(w[2 * j + 1] * lam ** (r - j - 1) for j in range(len(w[1::2])))
+    else:
+        num = sum(w[2 * j + 1] * lam ** (r - j) for j in range(len(w[1::2])))
+        den = sum(w[2 * j] * lam ** (r - j) for j in range(len(w[::2])))
+    return alg.mul(num, _left_inverse(alg, den, det_check))
+
+
+def _left_inverse(alg, x, det_check):
+    """clifford's ``leftLaInv``: solve ``L_x y = 1``; ValueError when ``|det L_x| < 1e-12``.
+
+    clifford builds ``L_x`` on all ``2^n`` blades. For an even ``x`` it is block diagonal (even, odd) and
+    the odd block is the even one conjugated by ``y ↦ y e_1``, so ``det L_x = det(L_even)²`` and the
+    solution is even: the same test and the same inverse on ``2^{n−1}`` blades. (For the even elements
+    built here the right-multiplication matrix has the same determinant, so the test does not depend on
+    which of the two clifford's product table yields; checked in the tests.)
+    """
+    left = alg.left(x)
+    if det_check and abs(np.linalg.det(left)) ** 2 < CLIFFORD_EPS:
+        raise ValueError("multivector has no left-inverse")
+    rhs = np.zeros(len(alg.even), dtype=left.dtype)
+    rhs[0] = 1
+    return np.linalg.solve(left, rhs)
+
+
+def _factor_plane(alg, factor):
+    """Angle and plane ``(u, v)`` of a rotor factor ``c − (u ∧ v) s``: the dominant pair of its bivector."""
+    n = alg.n
+    f = alg.full(np.real(factor))
+    i, j = np.triu_indices(n, 1)
+    skew = np.zeros((n, n))
+    skew[i, j] = f[(1 << i) | (1 << j)]
+    skew[j, i] = -skew[i, j]
+    u, s, vt = np.linalg.svd(skew)
+    # ⟨R_i⟩_2 = s_0 (p ∧ q) with p = U[:, 0], q = V[:, 0]; the rotor c − (u ∧ v) sin(θ/2) has u = q, v = p
+    return 2 * np.arctan2(s[0], f[0]), np.stack([vt[0], u[:, 0]])
+
+
+def invariant_split_rotation(matrix, det_check=True):
+    """The invariant decomposition of a rotation by rotor split, as ``clifford.invariant_decomposition``.
+
+    A float64 re-implementation of the algorithm of Roelfs & De Keninck, "Graded Symmetry Groups: Plane and
+    Simple" (2021, Adv. Appl. Clifford Algebras 2023; M. Roelfs's thesis ch. 6) *as the* `clifford` *package
+    implements it* in ``clifford.invariant_decomposition.rotor_split`` (pygae/clifford repository code, the
+    revision with ``N*D.leftLaInv()`` and last factor ``R*P.leftLaInv()``; an earlier one used ``D.inv()``
+    and ``R/P``). That module is in no PyPI release up to 1.5.1, so this stands in for it in the benchmark
+    and tests. It is re-implemented on dense numpy arrays, not copied. For a rotor
+    ``R = Π (c_i + s_i P_i) = c Π (1 + t_i)`` with commuting bivectors ``t_i = tan(θ_i/2) P_i``:
+
+    1. ``W_m = ⟨R⟩_{2m}`` (``m = 0..⌊n/2⌋``) are ``c`` times the elementary symmetric functions of the
+       ``t_i``; trailing ``W_m`` with ``‖W_m‖ ≤ 1e-12`` are dropped (``k`` = the last index kept).
+    2. ``λ_i = t_i²`` are the roots (``numpy.roots``) of ``Σ_m (−1)^{k−m} ⟨W_m²⟩_0 λ^{k−m}``, sorted by
+       decreasing value (numpy's complex order).
+    3. For all but the last root, ``t_i = N D^{-1}`` with ``N, D`` the even/odd sums of ``W_m λ_i^p``
+       (:func:`_single_split`), ``D^{-1}`` by clifford's ``leftLaInv`` (a linear solve on the
+       left-multiplication matrix, refused when its determinant is below 1e-12); ``R_i = (1 + t_i)``
+       normalised by ``sqrt(|R_i R̃_i|)`` (complex ``sqrt`` if that is not real).
+    4. The last factor is ``R P^{-1}``, ``P = Π R_i``.
+
+    The closed form divides by ``D``, which is singular when two ``λ_i`` coincide (equal or isoclinic
+    angles) and ill-conditioned when they are close; the roots of a polynomial with a near-double root are
+    only ``sqrt(eps)`` accurate. Complex arithmetic is kept throughout, as in clifford. clifford's refusal
+    threshold is absolute (``|det L_D| < 1e-12`` for a ``2^n × 2^n`` matrix whose determinant scales like
+    ``|D|^{2^n}``), so from ``n = 6`` on it also refuses most generic rotations (measured on Haar rotations:
+    none refused in 4D–5D, 40–70 % in 6D, 90 % in 7D, all in 8D); ``det_check=False`` shows the formulas
+    themselves reconstruct those to ~1e-14 (tests/rotations/test_invariant_baseline.py). With an exact
+    ``θ = π`` (``W_0 = ⟨R⟩_0 ≈ 1e-16``, so ``λ ≈ −10^{32}``) some factors come out non-simple (planes error
+    up to O(1)) while their product is still ``R``: only :attr:`InvariantSplit.error` sees it.
+
+    Choices differing from clifford's code: the rotor of a matrix comes from
+    :func:`symnum.algebra.matrix_to_rotor` (clifford's module starts from a rotor; the benchmark's clifford
+    path used the same construction); the left inverse is solved on the even subalgebra, which gives the
+    same inverse and the same determinant test (``det L = det(L_even)²``, see :func:`_left_inverse`);
+    ``det_check=False`` skips that test (clifford has no such switch); angles and planes of each factor
+    (its dominant plane, ``2 atan2(‖⟨R_i⟩_2‖, ⟨R_i⟩_0)``, real parts) are ours — clifford returns only the
+    rotor factors. The matrix of a rotor is ``⟨R e_j R̃⟩_{e_i}`` as ``(R*e_j*~R | e_i)`` in clifford.
+
+    Parameters
+    ----------
+    matrix : array_like, shape ``batch + (n, n)``
+        Rotations (images of ``e_i`` as columns); dense ``2^n`` tables limit this to about ``n ≤ 10``.
+    det_check : bool
+        clifford's ``|det| < 1e-12`` refusal of the left inverse (default True, as clifford).
+
+    Returns
+    -------
+    InvariantSplit
+
+    Examples
+    --------
+    >>> from symnum.rotations import rotations_from_angles
+    >>> r = rotations_from_angles([0.4, 1.3], np.eye(4))
+    >>> s = invariant_split_rotation(r)
+    >>> np.sort(np.abs(s.angles)).round(12), bool(s.error < 1e-12), bool(s.rotor_error < 1e-12)
+    (array([0.4, 1.3]), True, True)
+    >>> bool(invariant_split_rotation(rotations_from_angles([0.7, 0.7], np.eye(4))).failed)  # isoclinic
+    True
+    """
+    from symnum.algebra import matrix_to_rotor, rotor_to_matrix
+
+    from ._validate import as_rotations
+
+    m, _ = as_rotations(matrix, what="invariant_split_rotation")
+    batch, n = m.shape[:-2], m.shape[-1]
+    flat = m.reshape((-1, n, n))
+    alg, k = _dense(n), n // 2
+    rotors = matrix_to_rotor(flat, Algebra(n))
+    present = dict(zip(rotors.masks, rotors.values, strict=True))
+    coeffs = np.stack([np.broadcast_to(present.get(int(e), 0.0), len(flat)) for e in alg.even], -1)
+    rotor_input_error = np.linalg.norm(rotor_to_matrix(rotors) - flat, axis=(-2, -1))
+    angles = np.full((len(flat), k), np.nan)
+    planes = np.full((len(flat), k, 2, n), np.nan)
+    rotor_error = np.full(len(flat), np.nan)
+    failed = np.zeros(len(flat), bool)
+    factors = []
+    for b in range(len(flat)):
+        try:
+            parts, _ = _split_one(alg, coeffs[b].astype(float), det_check)
+        except (ValueError, np.linalg.LinAlgError):
+            failed[b] = True
+            factors.append(None)
+            continue
+        factors.append(parts)
+        angles[b], planes[b] = 0.0, np.eye(n)[:2]  # factors lost to vanishing W_m: identity
+        for i, part in enumerate(parts[:k]):
+            angles[b, i], planes[b, i] = _factor_plane(alg, part)
+        product = parts[0]
+        for part in parts[1:]:
+            product = alg.mul(product, part)
+        rotor_error[b] = np.linalg.norm(flat[b] - alg.to_matrix(product))
+    out = InvariantSplit(
+        angles.reshape(batch + (k,)),
+        planes.reshape(batch + (k, 2, n)),
+        factors,
+        rotor_error.reshape(batch),
+        np.full(batch, np.nan),
+        rotor_input_error.reshape(batch),
+        failed.reshape(batch),
+        alg.even,
+    )
+    out.error = np.linalg.norm(m - out.reconstruct(), axis=(-2, -1))
+    return out
