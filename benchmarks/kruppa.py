@@ -15,7 +15,10 @@ Two synthetic set-ups, reported separately (``--setup``):
 ``standard``
     ``--points`` points uniform in a unit cube, three cameras at ``--distance`` from its centre looking at
     it, the second and third rotated away from the first by ``--baseline`` degrees (±20 %) about random
-    axes, with a random roll; same intrinsics. Different random scene and motion per trial.
+    axes, with a random roll; same intrinsics. Different random scene and motion per trial. Defaults:
+    1000 points (a few hundred to a few thousand matches is what a feature detector gives per image pair)
+    and 60° baselines; the Kruppa floor grows as the fundamental matrices get noisier: with 100 points and
+    30° baselines it is ≈ 2.4 % at 0.5 px (``--points 100 --baseline 30``).
 
 Columns: ``calibrate`` (median error, share of valid cameras), the Macaulay null vector alone, and two
 floors for the Kruppa formulation itself: Levenberg–Marquardt started AT the true K on the thesis's
@@ -88,8 +91,8 @@ def main(argv=None):
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--f-method", default="Svd", choices=epipolar.METHODS)
     parser.add_argument("--setup", default="both", choices=("thesis", "standard", "both"))
-    parser.add_argument("--points", type=int, default=100, help="standard set-up: points in the cube")
-    parser.add_argument("--baseline", type=float, default=30.0, help="standard set-up: degrees")
+    parser.add_argument("--points", type=int, default=1000, help="standard set-up: points in the cube")
+    parser.add_argument("--baseline", type=float, default=60.0, help="standard set-up: degrees")
     parser.add_argument("--distance", type=float, default=2.0, help="standard set-up: cube sides")
     args = parser.parse_args(argv)
     setups = ("thesis", "standard") if args.setup == "both" else (args.setup,)

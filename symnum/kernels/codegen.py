@@ -12,7 +12,7 @@ from sympy.printing.precedence import precedence
 from sympy.printing.pycode import MpmathPrinter
 
 #: Bump when the generated text changes for the same input: it is part of every cache key.
-CODEGEN_VERSION = "1"
+CODEGEN_VERSION = "2"  # 2: parenthesised small powers (y/x**3 was printed y/x**2*x)
 
 #: Name of the function every generated source defines.
 FUNCTION_NAME = "kernel"
@@ -31,7 +31,8 @@ class _SmallPowers:
         base, exp = expr.args
         if exp.is_Integer and 3 <= abs(int(exp)) <= 4:
             b = self.parenthesize(base, precedence(expr))
-            prod = f"{b}**2*{b}" if abs(int(exp)) == 3 else f"({b}**2)**2"
+            # Parenthesised: the Mul printer writes y/x**3 as "y/" + this, so a bare x**2*x would be wrong.
+            prod = f"({b}**2*{b})" if abs(int(exp)) == 3 else f"({b}**2)**2"
             return prod if exp > 0 else f"1/({prod})"
         return super()._print_Pow(expr, rational=rational)
 

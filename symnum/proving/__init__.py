@@ -16,7 +16,8 @@ Beyond proving: :mod:`~symnum.proving.order` (constructive order and reducing se
 :mod:`~symnum.proving.noisy` (noisy instances and inconsistent descriptions, III §1.3).
 
 :func:`prove` runs one method in a worker process with a time budget; :func:`load_corpus` gives the
-shipped corpus (``symnum prove --corpus`` on the command line).
+shipped corpus (``symnum prove --corpus`` on the command line). :mod:`~symnum.proving.gclc` reads GCLC's
+theorem files and :func:`run_gclc` runs every method on them (``symnum prove --gclc DIR``).
 
 Examples
 --------
@@ -35,9 +36,34 @@ Examples
 from .area import eliminate, prove_area
 from .binomial import Binomial, bracket_index, collinear_relations, midpoint_relations, prove_binomial
 from .discovery import Discovery, bracket_reducer, components, coordinate_reducer, describe, discover
-from .gclc import GclcError, GclcTheorem, read_collection, read_gclc, read_gclc_text
-from .methods import elimination_ideal, prove_groebner, prove_numeric, prove_wu, rabinowitsch, wu_components
-from .model import DegenerateConstruction, NotSupported, coordinate_model, vector_model
+from .gclc import (
+    GclcError,
+    GclcTheorem,
+    numeric_residual,
+    read_collection,
+    read_gclc,
+    read_gclc_text,
+    swapped_conjecture,
+)
+from .gclc_report import run_gclc
+from .methods import (
+    elimination_ideal,
+    generic_ideal_member,
+    holds_on_some_branch,
+    prove_groebner,
+    prove_numeric,
+    prove_wu,
+    rabinowitsch,
+    wu_components,
+)
+from .model import (
+    DegenerateConstruction,
+    FloatBackend,
+    NotSupported,
+    coordinate_model,
+    quantity,
+    vector_model,
+)
 from .noisy import conclusion_drift, constraint_rank, inconsistency, project
 from .order import Description, build_in_order, constructive_order, reducing_set
 from .proof import Deadline, Proof, Timeout
@@ -53,6 +79,13 @@ __all__ = [
     "read_collection",
     "read_gclc",
     "read_gclc_text",
+    "numeric_residual",
+    "run_gclc",
+    "swapped_conjecture",
+    "generic_ideal_member",
+    "holds_on_some_branch",
+    "FloatBackend",
+    "quantity",
     "bracket_reducer",
     "build_in_order",
     "components",

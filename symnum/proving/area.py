@@ -86,7 +86,7 @@ def _text(expr, width=110):
 def prove_area(st, deadline=None):
     """Area/vector method: eliminate constructed points in reverse order, readable steps."""
     deadline = deadline or Deadline(None)
-    start = Deadline(None)
+    start = deadline  # its clock: CPU seconds in a worker (runner.prove)
     try:
         backend, concl = vector_model(st)
     except (DegenerateConstruction, NotSupported) as exc:

@@ -4,6 +4,8 @@ import json
 import sys
 from pathlib import Path
 
+from symnum._io import atomic_write
+
 from .runner import DEFAULT_TIMEOUT, METHODS, load_corpus, prove, prove_all, run_corpus
 from .statement import StatementSyntaxError, load_statement
 
@@ -15,8 +17,13 @@ def add_parser(sub):
     p.add_argument("--method", action="append", choices=METHODS, help="method(s) to run (default: all)")
     p.add_argument("--corpus", action="store_true", help="run the shipped corpus")
     p.add_argument("--gclc", metavar="DIR", help="run every conjecture of the GCLC files (*.gcl) under DIR")
-    p.add_argument("--json", metavar="FILE", help="with --corpus: write the per-statement results")
-    p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT, help="seconds per method (default 10)")
+    p.add_argument("--json", metavar="FILE", help="with --corpus or --gclc: write the results as JSON")
+    p.add_argument(
+        "--timeout",
+        type=float,
+        default=DEFAULT_TIMEOUT,
+        help="CPU seconds per method and conjecture (default 10)",
+    )
     p.set_defaults(func=main)
     return p
 
@@ -37,21 +44,42 @@ def main(parser, args):
             print(prove(st, method, timeout=args.timeout))
         return 0
     if args.gclc:
-        from .gclc import read_collection, statements
-
-        sts = statements(read_collection(args.gclc))
-    else:
-        sts = load_corpus()
-    rows = run_corpus(methods, args.timeout, sts, progress=_print_row(methods))
+        return _gclc(args, methods)
+    rows = run_corpus(methods, args.timeout, load_corpus(), progress=_print_row(methods))
     print(summary(rows, methods))
     if args.json:
-        Path(args.json).write_text(json.dumps({"statements": rows}, indent=1, ensure_ascii=False))
+        atomic_write(args.json, json.dumps({"statements": rows}, indent=1, ensure_ascii=False))
     wrong = [
         r["name"]
         for r in rows
         if not r["expect"] and any(m["status"] == "proved" for m in r["methods"].values())
     ]
     return 1 if wrong else 0
+
+
+def _gclc(args, methods):
+    """``--gclc DIR``: one row per theorem, the per-method summary, the unproved theorems and why."""
+    from . import gclc_report
+    from .gclc import read_collection
+
+    if not Path(args.gclc).is_dir():
+        print(f"symnum prove: --gclc {args.gclc}: not a directory", file=sys.stderr)
+        return 2
+    theorems = read_collection(args.gclc)
+    if not theorems:
+        print(f"symnum prove: --gclc {args.gclc}: no *.gcl file", file=sys.stderr)
+        return 2
+    print(gclc_report.header(methods))
+    report = gclc_report.run_gclc(
+        theorems,
+        methods,
+        args.timeout,
+        progress=lambda row: print(gclc_report.format_row(row, methods), flush=True),
+    )
+    print(gclc_report.format_summary(report, methods))
+    if args.json:
+        atomic_write(args.json, json.dumps(report, indent=1, ensure_ascii=False))
+    return 0
 
 
 def _print_row(methods):

@@ -17,12 +17,21 @@ The supported part of GCLC's language (Janičić's GCLC, as used by its prover s
   ``signed_area4``, ``pythagoras_difference3``, ``angle`` (its tangent), ``mult``, ``sum``, ``ratio`` and
   numbers. ``% thmnamee`` gives the English name.
 
-The text is read by our own tokenizer (words, numbers, braces); nothing is evaluated. A conjecture that is
-one of our predicates becomes a constructive :class:`Statement`; any other equality becomes an algebraic
-statement (the construction's triangular set as hypotheses, its NDG conditions, the numerator of
-``lhs − rhs`` as conclusion). Each theorem also carries a numeric instance: the coordinates of the file's
-points (and of its ``% skip`` picture points for points on lines and circles), which the tests use to check
-that the reading is right.
+Conventions of GCLC kept by the reader: ``intersec2 X Y`` names the roots in GCLC's order (its
+``get_intersec2``: line and circle, the larger y first — larger x for a horizontal line; two circles, the
+smaller y first), a root that is an existing point is that point; ``bis`` is the internal bisector of the
+picture; a ratio written as a long truncated decimal (``0.333333333``) is the fraction it truncates
+(:func:`ratio_number`; ``papers/gclc-corpus/ERRATA.md``).
+
+The text is read by our own tokenizer (words, numbers, braces); nothing is evaluated. Every conjecture
+becomes a constructive :class:`Statement`: one of our predicates where there is one (collinear, parallel,
+perpendicular, equal segments, equal angles), else ``vanishes(tree)`` — the quantity tree evaluated by
+:func:`~symnum.proving.model.quantity` in each method's backend (coordinates for Wu and Gröbner,
+area/vector invariants for the area method). Angles are oriented angles of lines (mod π) taken as
+tangents ``det/dot`` (GCLC's provers reject them); an equality of tangents holds for the internal and the
+external bisector alike, so the bisector's sign ambiguity does not change the statement. Each theorem
+also carries a numeric instance — the file's coordinates, its ``% skip`` picture points for points on
+lines and circles, GCLC's root of each ``intersec2`` — checked by :func:`numeric_residual`.
 
 Examples
 --------
@@ -45,6 +54,7 @@ from pathlib import Path
 
 import sympy
 
+from .model import QUANTITIES, RELATIONS, DegenerateConstruction, quantity
 from .statement import Call, Statement, Step, _check
 
 #: Commands that only draw, label or lay out the picture.
@@ -61,11 +71,6 @@ IGNORED = {
 }
 SUPPORTED = {"point", "line", "intersec", "intersec2", "online", "oncircle", "midpoint", "med", "perp",
              "parallel", "foot", "bis", "circle", "towards", "translate"}  # fmt: skip
-#: Quantities of conjectures: name -> number of point arguments (``None``: sub-expressions).
-QUANTITIES = {"sratio": 4, "segment": 2, "signed_area3": 3, "signed_area4": 4, "pythagoras_difference3": 3,
-              "angle": 3, "mult": None, "sum": None, "ratio": None}  # fmt: skip
-RELATIONS = {"collinear": 3, "parallel": 4, "perpendicular": 4, "harmonic": 4, "same_length": 4,
-             "equal": None, "alg_sum_zero3": None}  # fmt: skip
 DEFAULT_T = (0.37, 0.61, 0.23, 0.83)
 
 
@@ -108,6 +113,8 @@ class GclcTheorem:
     unsupported: list = field(default_factory=list)
     steps: list = field(default_factory=list)
     construction_errors: list = field(default_factory=list)
+    roots: dict = field(default_factory=dict)
+    notes: list = field(default_factory=list)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -127,6 +134,31 @@ def _number(text):
     whole, _, frac = body.partition(".")
     value = sympy.Rational(int((whole or "0") + frac), 10 ** len(frac))
     return sign * value
+
+
+def ratio_number(text, max_den=1000):
+    """A ratio as written: exact, or the fraction a long decimal truncates (``0.333333333`` → 1/3).
+
+    A decimal with at least 6 digits after the point is read as the fraction of smallest denominator
+    (at most `max_den`) within half a unit of its last digit — the files write 1/3 that way (Examples 57
+    and 58 of the collection state the ratio 1/3 in their text; read literally, the theorems are false
+    by about 1e-9). See ``papers/gclc-corpus/ERRATA.md``.
+
+    Examples
+    --------
+    >>> ratio_number("0.333333333"), ratio_number("1.5"), ratio_number("0.1234567")
+    (1/3, 3/2, 1234567/10000000)
+    """
+    exact = _number(text)
+    digits = len(text.partition(".")[2])
+    if digits < 6:
+        return exact
+    half = sympy.Rational(1, 2 * 10**digits)
+    for den in range(1, max_den + 1):
+        near = sympy.Rational(round(exact * den), den)
+        if abs(near - exact) <= half:
+            return near
+    return exact
 
 
 def parse_conjecture(text, path="<gcl>", line=0):
@@ -172,6 +204,8 @@ def parse_conjecture(text, path="<gcl>", line=0):
             if arity is not None and not all(isinstance(a, str) for a in args):
                 err(f"{op} takes {arity} point names")
             return (op, *args)
+        if pos < len(toks) and toks[pos] == "}" and re.fullmatch(r"[A-Za-z_]\w*", op):
+            err(f"symbolic number {{ {op} }} (a free scalar of GCLC's algebra) is not supported")
         err(f"unknown operator {op!r}")
 
     tree = item()
@@ -191,60 +225,31 @@ def tree_points(tree):
     return set()
 
 
-def evaluate(tree, point, det, dot):
-    """Value of a quantity (or ``lhs − rhs`` list of a relation) with point coordinates ``point(name)``."""
-    if not isinstance(tree, tuple):
-        return tree
-    op, args = tree[0], tree[1:]
-    if op in ("mult", "sum", "ratio"):
-        a, b = (evaluate(x, point, det, dot) for x in args)
-        return a * b if op == "mult" else a + b if op == "sum" else a / b
-    p = [point(a) for a in args] if (QUANTITIES.get(op) or RELATIONS.get(op)) else None
+class _Floats:
+    """Float vector operations for :func:`~symnum.proving.model.quantity` (the numeric instance)."""
 
+    @staticmethod
     def sub(u, v):
         return (u[0] - v[0], u[1] - v[1])
 
-    if op == "sratio":
-        u, v = sub(p[1], p[0]), sub(p[3], p[2])
-        return dot(u, v) / dot(v, v)
-    if op == "segment":
-        u = sub(p[1], p[0])
-        return dot(u, u)
-    if op == "signed_area3":
-        return det(sub(p[1], p[0]), sub(p[2], p[0])) / 2
-    if op == "signed_area4":
-        return (det(sub(p[1], p[0]), sub(p[2], p[0])) + det(sub(p[2], p[0]), sub(p[3], p[0]))) / 2
-    if op == "pythagoras_difference3":
-        return 2 * dot(sub(p[0], p[1]), sub(p[2], p[1]))
-    if op == "angle":
-        u, v = sub(p[0], p[1]), sub(p[2], p[1])
-        return det(u, v) / dot(u, v)
-    if op == "equal":
-        return evaluate(args[0], point, det, dot) - evaluate(args[1], point, det, dot)
-    if op == "collinear":
-        return det(sub(p[1], p[0]), sub(p[2], p[0]))
-    if op == "parallel":
-        return det(sub(p[1], p[0]), sub(p[3], p[2]))
-    if op == "perpendicular":
-        return dot(sub(p[1], p[0]), sub(p[3], p[2]))
-    if op == "same_length":
-        u, v = sub(p[1], p[0]), sub(p[3], p[2])
-        return dot(u, u) - dot(v, v)
-    if op == "harmonic":  # (A, B; C, D) = -1: AC/BC = AD/DB
-        a, b, c, d = args
-        return evaluate(("equal", ("sratio", a, c, b, c), ("sratio", a, d, d, b)), point, det, dot)
-    if op == "alg_sum_zero3":  # √a ± √b ± √c = 0 for squared quantities a, b, c
-        a, b, c = (evaluate(x, point, det, dot) for x in args)
-        return a * a + b * b + c * c - 2 * a * b - 2 * b * c - 2 * c * a
-    raise GclcError(f"unknown operator {op!r}")
+    @staticmethod
+    def det(u, v):
+        return u[0] * v[1] - u[1] * v[0]
+
+    @staticmethod
+    def dot(u, v):
+        return u[0] * v[0] + u[1] * v[1]
 
 
-def _float_det(u, v):
-    return u[0] * v[1] - u[1] * v[0]
+def evaluate(tree, point):
+    """Float value of a quantity tree (``lhs − rhs`` for ``equal``) with coordinates ``point(name)``.
 
-
-def _float_dot(u, v):
-    return u[0] * v[0] + u[1] * v[1]
+    Examples
+    --------
+    >>> evaluate(("sratio", "A", "M", "M", "B"), {"A": (0, 0), "M": (1, 1), "B": (2, 2)}.get)
+    1.0
+    """
+    return float(quantity(_Floats, tree, point))
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -262,6 +267,7 @@ class _Reader:
         self.undefined = {}  # name -> Unsupported
         self.hidden = 0
         self.picture = {}  # skipped point -> (x, y)
+        self.roots = {}  # quadratic variable -> 0 (the model's + root) or 1 (the - root) at the file instance
         self.scale = None
 
     # names
@@ -420,10 +426,10 @@ class _Reader:
         self._arity(args, 3, line, "intersec")
         a, b = self.ref(args[1], line, "l"), self.ref(args[2], line, "l")
         (_, p, u), (_, q, v) = self.num[a], self.num[b]
-        den = _float_det(u, v)
+        den = _Floats.det(u, v)
         if abs(den) < 1e-12:
             raise GclcError(f"intersec {args[1]} {args[2]}: parallel lines in the picture", self.path, line)
-        t = _float_det((q[0] - p[0], q[1] - p[1]), v) / den
+        t = _Floats.det((q[0] - p[0], q[1] - p[1]), v) / den
         self.add(
             self.new_name(args[0]),
             Call("intersection", (a, b)),
@@ -431,6 +437,20 @@ class _Reader:
             ("p", (p[0] + t * u[0], p[1] + t * u[1])),
             line,
         )
+
+    def gclc_order(self, a, b, plus, minus):
+        """``(first, second)`` roots in GCLC's order (its ``get_intersec2``).
+
+        Line and circle: the point with the larger y first (larger x for a horizontal line); two
+        circles: the smaller y first (smaller x when the centres are on a vertical line).
+        """
+        x, y = self.num[a], self.num[b]
+        if x[0] == "l" or y[0] == "l":
+            d = (x if x[0] == "l" else y)[2]
+            key = 1 if abs(d[1]) > 1e-9 * math.hypot(*d) else 0  # GCLC: |a| > EPS, a = normal's x
+            return (plus, minus) if plus[key] >= minus[key] else (minus, plus)
+        key = 0 if abs(x[1][0] - y[1][0]) < 1e-9 * self.scale_of() else 1
+        return (plus, minus) if plus[key] <= minus[key] else (minus, plus)
 
     def _intersec2(self, args, line):
         self._arity(args, 4, line, "intersec2")
@@ -440,17 +460,21 @@ class _Reader:
         plus, minus, disc = self.two_points(a, b)
         if disc < 0:
             raise GclcError(f"intersec2: {args[2]} and {args[3]} do not meet in the picture", self.path, line)
+        roots = self.gclc_order(a, b, plus, minus)
         names = [self.new_name(args[0]), self.new_name(args[1])]
-        known = [self.close_point(plus), self.close_point(minus)]
+        known = [self.close_point(r) for r in roots]
         # a root equal to an existing point is that point; the other one is the other intersection
         if known[0] or known[1]:
             k = 0 if known[0] else 1
             self.rename[args[k]] = known[k]
-            other = minus if k == 0 else plus
-            self.add(names[1 - k], Call("other_intersection", (a, b, known[k])), "p", ("p", other), line)
+            self.add(
+                names[1 - k], Call("other_intersection", (a, b, known[k])), "p", ("p", roots[1 - k]), line
+            )
             return
-        self.add(names[0], Call("intersection", (a, b)), "p", ("p", plus), line)
-        self.add(names[1], Call("other_intersection", (a, b, names[0])), "p", ("p", minus), line)
+        self.add(names[0], Call("intersection", (a, b)), "p", ("p", roots[0]), line)
+        # which root of the model's quadratic GCLC's first point is (used by numeric_residual)
+        self.roots[f"t_{names[0]}"] = 0 if roots[0] is plus else 1
+        self.add(names[1], Call("other_intersection", (a, b, names[0])), "p", ("p", roots[1]), line)
 
     def _online(self, args, line):
         self._arity(args, (2, 3), line, "online")
@@ -463,7 +487,7 @@ class _Reader:
         _, base, d = value
         pic = self.picture.get(name)
         if pic is not None:
-            t = _float_dot((pic[0] - base[0], pic[1] - base[1]), d) / _float_dot(d, d)
+            t = _Floats.dot((pic[0] - base[0], pic[1] - base[1]), d) / _Floats.dot(d, d)
         else:
             t = DEFAULT_T[len(self.values) % len(DEFAULT_T)]
         self.param(name, t)
@@ -499,7 +523,7 @@ class _Reader:
         self._arity(args, 3, line, "foot")
         p, m = self.ref(args[1], line, "p"), self.ref(args[2], line, "l")
         (px, py), (_, (bx, by), d) = self.num[p][1], self.num[m]
-        t = _float_dot((px - bx, py - by), d) / _float_dot(d, d)
+        t = _Floats.dot((px - bx, py - by), d) / _Floats.dot(d, d)
         self.add(
             self.new_name(args[0]), Call("foot", (p, m)), "p", ("p", (bx + t * d[0], by + t * d[1])), line
         )
@@ -509,7 +533,7 @@ class _Reader:
         a, b = self.ref(args[1], line, "p"), self.ref(args[2], line, "p")
         if not _NUMBER.match(args[3]):
             raise GclcError("towards: the ratio must be a number", self.path, line)
-        r = _number(args[3])
+        r = ratio_number(args[3])
         (ax, ay), (bx, by) = self.num[a][1], self.num[b][1]
         value = ("p", (ax + float(r) * (bx - ax), ay + float(r) * (by - ay)))
         self.add(self.new_name(args[0]), Call("ratio", (a, b, r)), "p", value, line)
@@ -556,10 +580,10 @@ def _conjecture_lines(lines):
     out, i = [], 0
     while i < len(lines):
         raw = lines[i]
-        m = re.match(r"^\s*(%?)\s*prove\s*(\{.*)$", raw)
+        m = re.match(r"^\s*(%?)\s*prove\s*(\{.*)?$", raw)
         if m and not raw.lstrip().startswith("%%"):
-            text, start = m.group(2), i + 1
-            while text.count("{") > text.count("}") and i + 1 < len(lines):
+            text, start = m.group(2) or "", i + 1  # the braces may start on the next line
+            while (not text or text.count("{") > text.count("}")) and i + 1 < len(lines):
                 i += 1
                 nxt = lines[i]
                 if m.group(1):
@@ -616,7 +640,8 @@ def read_gclc_text(text, path="<gcl>"):
                         path, number, f"{words[0]} ({exc.reason})", words[1]
                     )
         skip = False
-    th = GclcTheorem(path, name, values=reader.values, unsupported=reader.unsupported, steps=reader.steps)
+    th = GclcTheorem(path, name, values=reader.values, unsupported=reader.unsupported, steps=reader.steps,
+                     roots=reader.roots)  # fmt: skip
     th.construction_errors = errors
     th.conjectures = _conjecture_lines(lines)
     for k, (line, ctext) in enumerate(th.conjectures):
@@ -632,7 +657,27 @@ def read_gclc_text(text, path="<gcl>"):
             continue
         th.trees.append(tree)
         th.statements.append(st)
+    th.notes = _notes(th)
     return th
+
+
+ANGLE_NOTE = ("angles are oriented angles between lines, mod π, taken as their tangents det/dot "
+              "(an angle of 90° is a zero denominator: a non-degeneracy condition)")  # fmt: skip
+BISECTOR_NOTE = ("bis is the internal bisector in the picture; algebraically the hidden point at distance BA "
+                 "on line BC has two roots (internal and external bisector): a proof over the unsplit "
+                 "component holds for both; true for one only: unknown, never disproved")  # fmt: skip
+
+
+def _notes(th):
+    """What a reader of the proofs should know about the encoding of this theorem."""
+    notes = []
+    if any(t is not None and "angle" in repr(t) for t in th.trees):
+        notes.append(ANGLE_NOTE)
+    if any(
+        s.name.startswith("_P") and s.call.name in ("intersection", "other_intersection") for s in th.steps
+    ):
+        notes.append(BISECTOR_NOTE)
+    return notes
 
 
 def read_gclc(path):
@@ -677,6 +722,7 @@ _DIRECT = {"collinear", "parallel", "perpendicular"}
 
 
 def _statement(reader, tree, label, path, text):
+    """A constructive statement: our predicate where there is one, else ``vanishes(tree)``."""
     op = tree[0]
     steps = _needed(reader.steps, tree_points(tree))
     st = Statement(
@@ -692,89 +738,38 @@ def _statement(reader, tree, label, path, text):
         (a, b, c), (d, e, f) = tree[1][1:], tree[2][1:]
         st.conclusions = [Call("equal_angle", (b, a, b, c, e, d, e, f))]
     else:
-        return _algebraic(st, tree)
+        st.conclusions = [Call("vanishes", (tree,))]
+    st.gclc_tree = tree
     _check(st)
     return st
-
-
-def _algebraic(st, tree):
-    """An algebraic statement: the construction's triangular set, NDG and the numerator of the conjecture."""
-    from .model import coordinate_model
-
-    first = next(s.name for s in st.steps if s.call.name == "free")
-    probe = Statement(name=st.name, expect=True, path=st.path, steps=st.steps,
-                      conclusions=[Call("equal_point", (first, first))])  # fmt: skip
-    _check(probe)
-    m = coordinate_model(probe)
-    value = evaluate(tree, lambda n: m.points[n], _sym_det, _sym_dot)
-    num = sympy.expand(sympy.numer(sympy.together(value)))
-    st.params, st.variables = list(m.params), list(m.variables)
-    st.hypotheses = [(e.why, e.poly) for e in m.chain]
-    st.nondegenerate = [(text, poly) for poly, text in m.ndg]
-    st.polynomial_conclusions = [("conjecture", num)]
-    st.steps = list(st.steps)  # kept for reference; an algebraic statement is proved from its polynomials
-    st.gclc_tree = tree
-    st.gclc_construction = probe
-    return st
-
-
-def _sym_det(u, v):
-    return u[0] * v[1] - u[1] * v[0]
-
-
-def _sym_dot(u, v):
-    return u[0] * v[0] + u[1] * v[1]
 
 
 # ---------------------------------------------------------------------------------------------------
 # numeric instance
 
 
-def construction_of(statement):
-    """The constructive statement of a translated conjecture (algebraic ones keep theirs)."""
-    return getattr(statement, "gclc_construction", statement)
-
-
 def numeric_residual(theorem, k=0):
-    """``|lhs − rhs| / max(1, |lhs|, |rhs|)`` of conjecture `k` at the file's coordinates, through our model.
+    """Residual of conjecture `k` at the file's own coordinates, through our construction semantics.
 
-    The construction is rebuilt without normalisation; free point coordinates and parameters come from
-    the file, every constructed point from the model's explicit formulas (square roots included).
+    The construction is rebuilt by the model's :class:`~symnum.proving.model.Builder` on floats
+    (:class:`~symnum.proving.model.FloatBackend`): free points and parameters from the file (divided
+    by the largest coordinate, so that the picture has size 1), each ``intersec2`` point the root GCLC
+    draws. The residual is relative: ``|lhs − rhs| / max(1, |lhs|, |rhs|)`` for ``equal``, the value of
+    the relation's polynomial (at picture size 1) otherwise.
     """
-    import dataclasses
-
-    from .model import coordinate_model
+    from .model import Builder, FloatBackend
 
     st, tree = theorem.statements[k], theorem.trees[k]
-    cons = dataclasses.replace(construction_of(st), normalize=False)
-    if cons.is_algebraic:
-        cons = dataclasses.replace(cons, params=[], variables=[], hypotheses=[], nondegenerate=[],
-                                   polynomial_conclusions=[])  # fmt: skip
-    if not cons.conclusions:
-        first = next(s.name for s in cons.steps if s.call.name == "free")
-        cons.conclusions = [Call("equal_point", (first, first))]
-    m = coordinate_model(cons)
     scale = max([1.0] + [abs(v) for n, v in theorem.values.items() if n[:2] in ("x_", "y_")])
-    env = {}
-    for sym in m.params:
-        value = theorem.values[sym.name]
-        env[sym] = value / scale if sym.name[:2] in ("x_", "y_") else value
-    for var in m.variables:
-        env[var] = complex(sympy.N(m.explicit[var].xreplace(env), 30))
-        if abs(env[var].imag) > 1e-9 * max(1.0, abs(env[var])):
-            raise GclcError(f"{var} is not real at the file's coordinates", theorem.path)
-        env[var] = env[var].real
-
-    def point(name):
-        return tuple(
-            float(c.xreplace(env)) if isinstance(c, sympy.Expr) else float(c) for c in m.points[name]
-        )
-
+    values = {n: v / scale if n[:2] in ("x_", "y_") else v for n, v in theorem.values.items()}
+    try:
+        objects = Builder(st, FloatBackend(values, theorem.roots)).build().objects
+    except DegenerateConstruction as exc:
+        raise GclcError(f"no numeric instance at the file's coordinates: {exc}", theorem.path) from exc
     if tree[0] == "equal":
-        lhs = evaluate(tree[1], point, _float_det, _float_dot)
-        rhs = evaluate(tree[2], point, _float_det, _float_dot)
-        return abs(float(lhs) - float(rhs)) / max(1.0, abs(float(lhs)), abs(float(rhs)))
-    return abs(float(evaluate(tree, point, _float_det, _float_dot)))
+        lhs, rhs = evaluate(tree[1], objects.__getitem__), evaluate(tree[2], objects.__getitem__)
+        return abs(lhs - rhs) / max(1.0, abs(lhs), abs(rhs))
+    return abs(evaluate(tree, objects.__getitem__))
 
 
 def read_collection(directory):
@@ -787,5 +782,81 @@ def statements(theorems):
     return [s for th in theorems for s in th.statements if s is not None]
 
 
-__all__ = ["GclcError", "GclcTheorem", "Unsupported", "evaluate", "gclc_paths", "numeric_residual",
-           "parse_conjecture", "read_collection", "read_gclc", "read_gclc_text", "statements"]  # fmt: skip
+def conjecture_statement(theorem, tree, label):
+    """The statement of conjecture `tree` (point names already ours) over the construction of `theorem`."""
+
+    class _Steps:
+        steps = theorem.steps
+
+    return _statement(_Steps, tree, label, theorem.path, "(built)")
+
+
+def _leaves(tree, path=()):
+    """Positions ``(path, name)`` of the point names of a conjecture tree."""
+    if isinstance(tree, str):
+        return [(path, tree)]
+    if isinstance(tree, tuple):
+        return [leaf for i, a in enumerate(tree[1:], 1) for leaf in _leaves(a, path + (i,))]
+    return []
+
+
+def _replace(tree, path, name):
+    if not path:
+        return name
+    i = path[0]
+    return tree[:i] + (_replace(tree[i], path[1:], name),) + tree[i + 1 :]
+
+
+def swapped_conjecture(theorem, k=0, tol=1e-6):
+    """A false variant of conjecture `k`: two of its points swapped, false at the file's coordinates.
+
+    The first pair of positions (in reading order) holding different points whose swap makes the
+    residual at the file's coordinates exceed `tol` (and keeps every quantity defined). Returns
+    ``(tree, statement, residual)``, or None when no swap is false there.
+
+    Examples
+    --------
+    >>> th = read_gclc_text('''
+    ... point A 0 0
+    ... point B 4 0
+    ... point C 1 3
+    ... midpoint M A B
+    ... midpoint N A C
+    ... % prove { parallel M N B C }
+    ... ''', path="midline.gcl")
+    >>> tree, st, r = swapped_conjecture(th)  # M, N swapped is still true; M, B is not
+    >>> tree, st.expect, r > 0.1
+    (('parallel', 'B', 'N', 'M', 'C'), False, True)
+    """
+    tree = theorem.trees[k]
+    leaves = _leaves(tree)
+    pairs = [(leaves[i], leaves[j]) for i in range(len(leaves)) for j in range(i + 1, len(leaves))]
+    # a symmetric relation (collinear A B C) stays true under every swap of its points: then one point
+    # is swapped with a point of the construction outside the conclusion
+    others = [s.name for s in theorem.steps if s.name not in tree_points(tree) and _is_point(s)]
+    pairs += [(leaf, ((), name)) for leaf in leaves for name in others]
+    for (pi, a), (pj, b) in pairs:
+        if a != b:
+            new = _replace(_replace(tree, pi, b), pj, a) if pj else _replace(tree, pi, b)
+            st = conjecture_statement(theorem, new, f"{theorem.statements[k].name} (swapped {a}, {b})")
+            st.expect = False
+            probe = GclcTheorem(theorem.path, st.name, statements=[st], trees=[new], values=theorem.values,
+                                roots=theorem.roots)  # fmt: skip
+            try:
+                r = numeric_residual(probe)
+            except (ZeroDivisionError, GclcError):
+                continue
+            if r > tol and math.isfinite(r):
+                return new, st, r
+    return None
+
+
+def _is_point(step):
+    from .statement import CIRCLE_MAKERS, LINE_MAKERS
+
+    return step.call.name not in LINE_MAKERS | CIRCLE_MAKERS and not step.name.startswith("_")
+
+
+__all__ = ["GclcError", "GclcTheorem", "Unsupported", "conjecture_statement", "evaluate", "gclc_paths",
+           "numeric_residual", "parse_conjecture", "ratio_number", "read_collection", "read_gclc",
+           "read_gclc_text", "statements", "swapped_conjecture"]  # fmt: skip

@@ -44,6 +44,11 @@ def _algebraic(st):
     return order, hyps, ndg, concl
 
 
+def _plain(expr, width=90):
+    text = str(expr)
+    return text if len(text) <= width else text[: width - 3] + "..."
+
+
 def _short(expr, width=90):
     text = str(sympy.factor(expr)) if len(str(expr)) < 400 else str(expr)
     return text if len(text) <= width else text[: width - 3] + "..."
@@ -151,7 +156,8 @@ def prove_wu(st, deadline=None):
         cert.append(f"component {k + 1}: prem(conclusion, chain) = {[_short(r, 200) for r in rems]}")
         if any(r != 0 for r in rems):
             failing.append(k + 1)
-    inits = sorted({_short(f) for comp in comps for a in comp for f in _factors(wu.initial(a, order), order)})
+    # the factors of the initials are the NDG conditions; printed as they are (factoring them again is slow)
+    inits = sorted({_plain(f) for comp in comps for a in comp for f in _factors(wu.initial(a, order), order)})
     ndg = ndg + [f"initial {i} ≠ 0" for i in inits]
     if not failing:
         return _proof(
@@ -168,7 +174,27 @@ def prove_wu(st, deadline=None):
     status = "disproved" if linear or len(failing) == len(comps) else "unknown"
     reason = f"prem ≠ 0 on component(s) {failing} of {len(comps)}"
     reason += " (irreducible: linear chain)" if linear else ""
+    if status == "disproved" and not linear:
+        status, reason = _confirm_disproof(st, reason, deadline)
     return _proof(st, "wu", status, deadline, ndg=ndg, certificate=cert, trace=trace, reason=reason)
+
+
+def _confirm_disproof(st, reason, deadline):
+    """``disproved`` only if no choice of roots satisfies the conclusion (see :func:`holds_on_some_branch`).
+
+    A component the factorisation over Q did not separate (a factor over the extension tower) can carry
+    the theorem while the others do not: then "prem != 0 on every component" is no disproof.
+    """
+    if st.is_algebraic or st.assumptions:
+        return "unknown", reason + "; not confirmed (no construction to sample)"
+    deadline.check()
+    branch = holds_on_some_branch(coordinate_model(st))
+    if branch is None:
+        return "disproved", reason + "; confirmed: false for every choice of roots at random instances"
+    return (
+        "unknown",
+        reason + f"; but the conclusion holds for the roots {branch} (a component not separated)",
+    )
 
 
 def _factors(p, order):
@@ -218,24 +244,94 @@ def elimination_ideal(polys, eliminate, keep):
     return [g for g in basis.exprs if not (g.free_symbols & banned)]
 
 
+def generic_ideal_member(chain, conclusion, params, variables, saturate=()):
+    """Theorem 9 over 𝕂 = ℚ(u): is `conclusion` in ⟨chain, 1 − z·s⟩ ∩ ℚ(u)[x], s = Π `saturate`?
+
+    The free parameters u are the field's transcendentals (generic position: a polynomial in u alone
+    is a unit, i.e. a non-degeneracy condition), the dependent variables x are ordered lex with the last
+    constructed largest (the triangular set is then nearly a Gröbner basis already), and the
+    saturation by s — the initials that involve x — removes the degenerate components. Returns
+    ``(bool, basis)``.
+
+    Examples
+    --------
+    >>> import sympy
+    >>> u, x, y = sympy.symbols("u x y")
+    >>> generic_ideal_member([u * x - 1, x * y - u], y - u**2, [u], [x, y])[0]
+    True
+    >>> H = [x * y]
+    >>> generic_ideal_member(H, y, [u], [x, y])[0], generic_ideal_member(H, y, [u], [x, y], [x])[0]
+    (False, True)
+    """
+    polys = [sympy.expand(p) for p in chain]
+    gens = list(reversed(variables))
+    s = sympy.Mul(*saturate)
+    if saturate:
+        polys.append(sympy.expand(1 - Z * s))
+        gens.append(Z)
+    domain = sympy.QQ.frac_field(*params) if params else sympy.QQ
+    basis = sympy.groebner(polys, *gens, order="lex", domain=domain)
+    return basis.reduce(sympy.expand(conclusion))[1] == 0, basis
+
+
 def prove_groebner(st, deadline=None):
-    """Gröbner method: Rabinowitsch refutation (Thm 8) with the NDG conditions of the construction."""
+    """Gröbner method: generic ideal membership over ℚ(u) (Thm 9), Rabinowitsch (Thm 8) for polynomials.
+
+    Constructive statements: on each component of the triangular set, the conclusion must lie in the
+    saturation of the hypothesis ideal by the initials that involve dependent variables, computed over
+    ℚ(u) (:func:`generic_ideal_member`); polynomial conditions in u alone are the non-degeneracy
+    conditions. Algebraic statements (and ``assume`` hypotheses): the Rabinowitsch test
+    ``1 ∈ ⟨H, 1 − z·s·c⟩`` with the declared NDG polynomials s (:func:`rabinowitsch`).
+    """
     deadline = deadline or Deadline(None)
     try:
         if st.is_algebraic:
-            order, hyps, ndg, concl = _algebraic(st)
-            comps, ndg_text = [hyps], [f"{label}: {p} ≠ 0" for label, p in st.nondegenerate]
-        else:
-            order, comps, ndg_text, concl, _ = wu_components(st, deadline)
-            m = coordinate_model(st)
-            if m.assumptions:
-                comps = [m.hypotheses]
-            ndg = sorted(
-                {f for comp in comps for a in comp for f in _factors(wu.initial(a, order), order)}, key=str
-            )
-            ndg = ndg + [p for p, _ in m.ndg]
+            return _groebner_rabinowitsch(st, deadline)
+        m = coordinate_model(st)
+        if m.assumptions:
+            return _groebner_rabinowitsch(st, deadline)
+        order, comps, ndg_text, concl, _ = wu_components(st, deadline)
     except (DegenerateConstruction, NotSupported) as exc:
         return _proof(st, "groebner", "unknown", deadline, reason=str(exc))
+    xs = set(m.variables)
+    cert, trace, units = [], [], set()
+    for k, comp in enumerate(comps):
+        factors = {f for a in comp for f in _factors(wu.initial(a, order), order)}
+        sat = sorted((f for f in factors if f.free_symbols & xs), key=str)
+        units |= {f for f in factors if not f.free_symbols & xs}
+        for c in concl:
+            deadline.check()
+            ok, basis = generic_ideal_member(comp, c, m.params, m.variables, sat)
+            trace.append(
+                f"component {k + 1}: c ∈ ⟨H, 1 − z·s⟩ over ℚ(u) is {ok} ({len(basis.exprs)} basis elements)"
+            )
+            if not ok:
+                reason = (
+                    "c ∉ (⟨H⟩ : s^∞) over ℚ(u): the conclusion is not a consequence on this component (Thm 9)"
+                )
+                linear = all(sympy.degree(a, wu.lead_var(a, order)) == 1 for a in comp)
+                status = "disproved"
+                if not linear:
+                    status, reason = _confirm_disproof(st, reason, deadline)
+                return _proof(st, "groebner", status, deadline, ndg=ndg_text, trace=trace, reason=reason)
+            cert.append(f"component {k + 1}: the normal form of c by the Gröbner basis of ⟨H, 1 − z·s⟩ is 0")
+    ndg = ndg_text + [f"{_short(f)} ≠ 0" for f in sorted(units, key=str)]
+    return _proof(st, "groebner", "proved", deadline, ndg=ndg, certificate=cert, trace=trace)
+
+
+def _groebner_rabinowitsch(st, deadline):
+    """Theorem 8 on the polynomials of an algebraic statement (or constructions with ``assume``)."""
+    if st.is_algebraic:
+        order, hyps, ndg, concl = _algebraic(st)
+        comps, ndg_text = [hyps], [f"{label}: {p} ≠ 0" for label, p in st.nondegenerate]
+    else:
+        order, comps, ndg_text, concl, _ = wu_components(st, deadline)
+        m = coordinate_model(st)
+        comps = [m.hypotheses]
+        ndg = sorted(
+            {f for comp in comps for a in comp for f in _factors(wu.initial(a, order), order)}, key=str
+        )
+        ndg = ndg + [p for p, _ in m.ndg]
     cert, trace = [], []
     for k, comp in enumerate(comps):
         for c in concl:
@@ -246,15 +342,8 @@ def prove_groebner(st, deadline=None):
                 reason = "s·c ∉ √⟨H⟩: the conclusion fails on the non-degenerate part (Theorem 8)"
                 return _proof(st, "groebner", "disproved", deadline, ndg=ndg_text, trace=trace, reason=reason)
             cert.append(f"component {k + 1}: reduced Gröbner basis of ⟨H, 1 − z·s·c⟩ = [1]")
-    return _proof(
-        st,
-        "groebner",
-        "proved",
-        deadline,
-        ndg=ndg_text + [f"{_short(s)} ≠ 0" for s in ndg],
-        certificate=cert,
-        trace=trace,
-    )
+    ndg_text = ndg_text + [f"{_short(s)} ≠ 0" for s in ndg]
+    return _proof(st, "groebner", "proved", deadline, ndg=ndg_text, certificate=cert, trace=trace)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -274,14 +363,79 @@ def instance_kernels(m):
     return construct, check
 
 
-def random_instances(m, n=NUMERIC_INSTANCES, seed=0, noise=0.0):
-    """Coordinates of `n` random instances (rows: params then variables) and the check values."""
+def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
+    """A choice of roots of the quadratic elements for which the conclusions vanish, or None.
+
+    Every chain element is solved numerically in construction order at `n` random complex instances of
+    the parameters, both roots of each quadratic element being followed (``2^k`` branches); a branch
+    "holds" when every conclusion is below ``tol`` times the size of its terms at every instance.
+    Returns the branch as ``{variable: "+" or "-"}`` (the sign of the square root), or None.
+
+    Examples
+    --------
+    >>> from symnum.proving.statement import parse_statement
+    >>> st = parse_statement('''
+    ... expect: true
+    ... points O A P
+    ... X = intersection(line(O, P), circle(O, A))
+    ... show equal_length(O, X, O, A)
+    ... ''')
+    >>> holds_on_some_branch(coordinate_model(st))
+    {'t_X': '+'}
+    """
+    symbols = list(m.params) + list(m.variables)
+    quad = [e.var for e in m.chain if e.degree == 2]
+    if 2 ** len(quad) > max_branches:
+        return None
+    rng = np.random.default_rng(seed)
+    branches = np.array([[(b >> i) & 1 for i in range(len(quad))] for b in range(2 ** len(quad))])
+    rows = np.repeat(branches.reshape(len(branches), -1), n, axis=0)
+    size = len(rows)
+    values = {
+        s: np.tile(rng.standard_normal(n) + 1j * rng.standard_normal(n), len(branches)) for s in m.params
+    }
+    with np.errstate(all="ignore"):
+        for e in m.chain:
+            args = [s for s in symbols if s in e.poly.free_symbols and s != e.var]
+            coeffs = [e.poly.coeff(e.var, k) for k in range(e.degree + 1)]
+            out = kernels.compile(coeffs, args)(*[values[s] for s in args])
+            c = [
+                np.broadcast_to(np.asarray(v, dtype=complex), (size,))
+                for v in np.moveaxis(np.asarray(out), -1, 0)
+            ]
+            if e.degree == 1:
+                values[e.var] = -c[0] / c[1]
+            else:
+                root = np.sqrt(c[1] ** 2 - 4 * c[2] * c[0])
+                sign = np.where(rows[:, quad.index(e.var)] == 0, 1.0, -1.0)
+                values[e.var] = (-c[1] + sign * root) / (2 * c[2])
+        scales = [sympy.Add(*[sympy.Abs(t) for t in sympy.Add.make_args(c)]) for c in m.conclusions]
+        args = [s for s in symbols if any(s in c.free_symbols for c in m.conclusions)]
+        out = kernels.compile(list(m.conclusions) + scales, args)(*[values[s] for s in args])
+        out = np.broadcast_to(np.asarray(out, dtype=complex), (size, 2 * len(m.conclusions)))
+        k = len(m.conclusions)
+        ok = np.all(np.abs(out[:, :k]) <= tol * np.abs(out[:, k:]), axis=1).reshape(len(branches), n)
+    good = np.flatnonzero(ok.all(axis=1))
+    if not len(good):
+        return None
+    return {str(v): "+-"[int(branches[good[0]][i])] for i, v in enumerate(quad)}
+
+
+def random_instances(m, n=NUMERIC_INSTANCES, seed=0, noise=0.0, real_only=False):
+    """Coordinates of `n` random instances (rows: params then variables) and the check values.
+
+    With ``real_only=True`` an instance whose construction is not real (a line missing a circle: a
+    complex square root) gets NaN coordinates instead of the real parts of complex points.
+    """
     construct, check = instance_kernels(m)
     rng = np.random.default_rng(seed)
     params = rng.standard_normal((n, len(m.params)))
     with np.errstate(all="ignore"):
         xs = construct(*params.T) if construct is not None else np.zeros((n, 0))
-        xs = np.real_if_close(np.asarray(xs, dtype=complex)).real if np.iscomplexobj(xs) else xs
+        if np.iscomplexobj(xs):
+            xs = np.asarray(xs, dtype=complex).reshape(n, -1)
+            unreal = np.any(np.abs(xs.imag) > 1e-9 * np.maximum(1.0, np.abs(xs.real)), axis=1)
+            xs = np.where(unreal[:, None] & real_only, np.nan, xs.real)
         if noise:
             xs = xs + noise * rng.standard_normal(xs.shape)
         coords = np.concatenate([params, np.asarray(xs, dtype=float).reshape(n, -1)], axis=1)
@@ -301,7 +455,7 @@ def prove_numeric(st, deadline=None, n=NUMERIC_INSTANCES, seed=0, tol=1e-7):
         m = coordinate_model(st)
         if m.assumptions:
             raise NotSupported("non-constructive hypotheses ('assume'): no random instances to draw")
-        coords, concl, scale, inits = random_instances(m, n, seed)
+        coords, concl, scale, inits = random_instances(m, n, seed, real_only=True)
     except (DegenerateConstruction, NotSupported) as exc:
         return _proof(st, "numeric", "unknown", deadline, reason=str(exc))
     with np.errstate(all="ignore"):
@@ -316,6 +470,13 @@ def prove_numeric(st, deadline=None, n=NUMERIC_INSTANCES, seed=0, tol=1e-7):
     worst = rel[ok].max(axis=1)
     bad = worst > 1e3 * tol
     if bad.mean() > 0.5:
+        # the explicit formulas take the + root of each quadratic: the chain itself, solved on every
+        # branch, must agree before a counterexample is claimed
+        branch = holds_on_some_branch(m)
+        if branch is not None:
+            reason = (f"≠ 0 on {int(bad.sum())} of {valid} instances of the explicit formulas, but it "
+                      f"holds on the chain for the roots {branch}: not a counterexample")  # fmt: skip
+            return _proof(st, "numeric", "unknown", deadline, reason=reason)
         row = coords[ok][int(np.argmax(worst))]
         names = [str(s) for s in list(m.params) + list(m.variables)]
         example = ", ".join(

@@ -28,6 +28,7 @@ Examples
 """
 
 import itertools
+import math
 from dataclasses import dataclass, field
 
 import sympy
@@ -147,6 +148,18 @@ class CoordinateBackend:
     def divide(self, a, b):
         return a / b
 
+    #: a direction no segment of a normalised construction is generically perpendicular to
+    RATIO_DIRECTION = (sympy.Integer(1), sympy.Rational(7, 3))
+
+    def parallel_ratio(self, u, v):
+        """``u / v`` for parallel vectors, as ``⟨u, w⟩ / ⟨v, w⟩`` for a fixed w: half the degree of the
+        ``⟨u, v⟩ / ⟨v, v⟩`` form (the parallelism itself is a separate conclusion, see :func:`predicate`)."""
+        w = self.RATIO_DIRECTION
+        den = self.dot(v, w)
+        if sympy.expand(den) == 0:
+            return self.dot(u, v) / self.dot(v, v)
+        return self.dot(u, w) / den
+
     def components(self, u):
         return [u[0], u[1]]
 
@@ -194,7 +207,9 @@ class CoordinateBackend:
     def define_quadratic(self, name, base, direction, a, b, c, ndg=()):
         """New point ``base + t·direction`` with ``a t² + b t + c = 0`` (a non-rational construction)."""
         t = sympy.Symbol(f"t_{name}")
-        a, b, c = (sympy.expand(sympy.numer(sympy.together(e))) for e in (a, b, c))
+        # one common denominator: the numerators of a, b, c taken separately are another quadratic
+        num = sympy.numer(sympy.together(a * t**2 + b * t + c))
+        c, b, a = (sympy.expand(num).coeff(t, k) for k in range(3))
         if a == 0:
             raise DegenerateConstruction(f"{name}: {', '.join(why for _, why in ndg) or 'no intersection'}")
         root = (-b + sympy.sqrt(b**2 - 4 * a * c)) / (2 * a)
@@ -217,6 +232,55 @@ class CoordinateBackend:
                 raise DegenerateConstruction(f"degenerate construction: {text} fails identically")
             if not num.is_number:
                 self.model.ndg.append((num, text))
+
+
+class FloatBackend(CoordinateBackend):
+    """Vectors are pairs of floats: one numeric instance of a construction (the same Builder).
+
+    Free points and parameters take the values of ``values`` (``x_A``, ``y_A``, ``t_P``, …); a
+    quadratic construction takes the root ``roots[t_X]`` (0: the ``+`` square root as in the
+    coordinate model, 1: the other one). A negative discriminant raises :class:`DegenerateConstruction`
+    (no real point).
+
+    Examples
+    --------
+    >>> from symnum.proving.statement import parse_statement
+    >>> st = parse_statement('''
+    ... expect: true
+    ... points A B
+    ... X = intersection(bisector(A, B), circle(A, B))
+    ... show equal_length(X, A, X, B)
+    ... ''')
+    >>> b = FloatBackend({"x_A": 0.0, "y_A": 0.0, "x_B": 2.0, "y_B": 0.0}, {"t_X": 1})
+    >>> [round(c, 6) for c in Builder(st, b).build().objects["X"]]
+    [1.0, -1.732051]
+    """
+
+    def __init__(self, values, roots=None):
+        super().__init__(normalize=False)
+        self.values, self.roots = values, roots or {}
+
+    def param(self, name):
+        return self.values[name]
+
+    def free_point(self, name):
+        self.model.points[name] = (self.values[f"x_{name}"], self.values[f"y_{name}"])
+        return self.model.points[name]
+
+    def is_zero(self, s):
+        return s == 0
+
+    def define(self, name, vec, ndg=()):
+        vec = tuple(float(c) for c in vec)
+        self.model.points[name] = vec
+        return vec
+
+    def define_quadratic(self, name, base, direction, a, b, c, ndg=()):
+        disc = b * b - 4 * a * c
+        if disc < -1e-12 * max(b * b, abs(4 * a * c), 1e-300):
+            raise DegenerateConstruction(f"{name}: no real point (discriminant {disc:.3g} < 0)")
+        root = math.sqrt(max(disc, 0.0)) * (1 if self.roots.get(f"t_{name}", 0) == 0 else -1)
+        return self.define(name, self.add(base, self.scale(direction, (-b + root) / (2 * a))), ndg)
 
 
 class VectorBackend:
@@ -289,6 +353,18 @@ class VectorBackend:
 
     def divide(self, a, b):
         return a / b
+
+    def parallel_ratio(self, u, v):
+        """``u / v`` for parallel vectors as ``⟨u, w⟩ / ⟨v, w⟩``, w = OP + (7/3)·J(OP) (P the second free
+        point): the same direction as :meth:`CoordinateBackend.parallel_ratio` in Chou's frame."""
+        if len(self.free) < 2:
+            return self.dot(u, v) / self.dot(v, v)
+        k = CoordinateBackend.RATIO_DIRECTION[1]
+        w = {(self.free[1], 0): sympy.Integer(1), (self.free[1], 1): k}
+        den = self.dot(v, w)
+        if self.is_zero(den):
+            return self.dot(u, v) / self.dot(v, v)
+        return self.dot(u, w) / den
 
     def components(self, u):
         ref = {(self.free[1], 0): 1} if len(self.free) > 1 else {}
@@ -510,10 +586,90 @@ class Builder:
         return b.define_quadratic(name, line.base, d, a2, a1, a0, [(a2, f"{line.text} is not isotropic")])
 
 
+#: Quantities of a ``vanishes`` conclusion (GCLC's conjecture language): name -> number of points.
+QUANTITIES = {"sratio": 4, "segment": 2, "signed_area3": 3, "signed_area4": 4, "pythagoras_difference3": 3,
+              "angle": 3, "mult": None, "sum": None, "ratio": None}  # fmt: skip
+#: Relations of a ``vanishes`` conclusion: name -> number of points (``None``: sub-quantities).
+RELATIONS = {"collinear": 3, "parallel": 4, "perpendicular": 4, "harmonic": 4, "same_length": 4,
+             "equal": None, "alg_sum_zero3": None}  # fmt: skip
+
+
+def quantity(b, tree, point):
+    """Value of a quantity tree — or, for a relation, the scalar that vanishes iff it holds.
+
+    `tree` is ``(op, *args)`` with point names (str), numbers or sub-trees; `point` maps a name to a
+    vector of backend `b` (anything with ``sub``, ``det`` and ``dot``: both backends, or floats). The
+    quantities are the area method's invariants (Bondyfalat 2000, III §1.2.2; Chou–Gao–Zhang): signed
+    ratio ``AB/CD`` of parallel segments, squared length, signed areas, Pythagoras difference
+    ``P(A, B, C) = AB² + CB² − AC²``, and the oriented angle ∠ABC (mod π) as its tangent ``det/dot``.
+
+    Examples
+    --------
+    >>> x, u, v = sympy.symbols("x u v")
+    >>> pts = {"A": (0, 0), "B": (x, 0), "C": (u, v)}
+    >>> b = CoordinateBackend()
+    >>> quantity(b, ("signed_area3", "A", "B", "C"), pts.get), quantity(b, ("angle", "B", "A", "C"), pts.get)
+    (v*x/2, v/u)
+    >>> quantity(b, ("equal", ("segment", "A", "C"), ("segment", "B", "C")), pts.get).expand()
+    2*u*x - x**2
+    """
+    if not isinstance(tree, tuple):
+        return tree
+    op, args = tree[0], tree[1:]
+    if op in ("mult", "sum", "ratio", "equal"):
+        u, v = (quantity(b, x, point) for x in args)
+        return {"mult": u * v, "sum": u + v, "ratio": b.divide(u, v) if hasattr(b, "divide") else u / v,
+                "equal": u - v}[op]  # fmt: skip
+    if op == "alg_sum_zero3":  # √u ± √v ± √w = 0 for squared quantities u, v, w
+        u, v, w = (quantity(b, x, point) for x in args)
+        return u * u + v * v + w * w - 2 * u * v - 2 * v * w - 2 * w * u
+    if op == "harmonic":  # (A, B; C, D) = −1: AC/BC = AD/DB
+        a, c, d, e = args
+        return quantity(b, ("equal", ("sratio", a, d, c, d), ("sratio", a, e, e, c)), point)
+    p = [point(a) for a in args]
+    u = b.sub(p[1], p[0])
+    v = b.sub(p[3], p[2]) if len(p) == 4 else b.sub(p[2], p[0]) if len(p) == 3 else u
+    if op == "sratio":  # AB/CD for parallel AB, CD: ⟨AB, CD⟩ / ⟨CD, CD⟩, or the backend's lower-degree form
+        return b.parallel_ratio(u, v) if hasattr(b, "parallel_ratio") else b.dot(u, v) / b.dot(v, v)
+    if op in ("segment", "same_length"):
+        return b.dot(u, u) if op == "segment" else b.dot(u, u) - b.dot(v, v)
+    if op == "signed_area3" or op == "collinear":
+        return b.det(u, v) * HALF if op == "signed_area3" else b.det(u, v)
+    if op == "signed_area4":
+        u, v, w = (b.sub(q, p[0]) for q in p[1:])
+        return (b.det(u, v) + b.det(v, w)) * HALF
+    if op == "pythagoras_difference3":
+        return 2 * b.dot(b.sub(p[0], p[1]), b.sub(p[2], p[1]))
+    if op == "angle":
+        w, z = b.sub(p[0], p[1]), b.sub(p[2], p[1])
+        return b.det(w, z) / b.dot(w, z)
+    if op == "parallel":
+        return b.det(u, v)
+    if op == "perpendicular":
+        return b.dot(u, v)
+    raise StatementSyntaxError(f"unknown quantity {op!r}")
+
+
+def _ratios(tree):
+    """The ``sratio`` nodes of a quantity tree (``harmonic`` stands for two)."""
+    if not isinstance(tree, tuple):
+        return []
+    if tree[0] == "sratio":
+        return [tree]
+    if tree[0] == "harmonic":
+        a, c, d, e = tree[1:]
+        return [("sratio", a, d, c, d), ("sratio", a, e, e, c)]
+    return [r for a in tree[1:] for r in _ratios(a)]
+
+
 def predicate(backend, name, args):
     """Scalars (polynomials or atom expressions) that vanish iff the predicate holds (III §1.1, §1.2)."""
     b = backend
     p = list(args)
+    if name == "vanishes":
+        # a backend with its own ratio form must also show that the segments of each ratio are parallel
+        sides = [("parallel", *r[1:]) for r in _ratios(p[0])] if hasattr(b, "parallel_ratio") else []
+        return [quantity(b, p[0], p[1])] + [quantity(b, t, p[1]) for t in sides]
     if name == "collinear":
         return [b.det(b.sub(p[1], p[0]), b.sub(p[2], p[0]))]
     if name == "parallel":
@@ -562,6 +718,8 @@ def predicate(backend, name, args):
 
 
 def _predicate_args(builder, call):
+    if call.name == "vanishes":
+        return [call.args[0], builder.objects.__getitem__]
     return [
         builder.objects[a] if isinstance(a, str) else as_sympy(a) for a in call.args
     ]  # safe: strict, no text
@@ -579,8 +737,11 @@ def coordinate_model(statement):
             sympy.expand(q) for q in predicate(backend, call.name, _predicate_args(builder, call))
         ]
     for call in statement.conclusions:
-        polys = predicate(backend, call.name, _predicate_args(builder, call))
-        m.conclusions += [sympy.expand(sympy.numer(sympy.together(q))) for q in polys]
+        for q in predicate(backend, call.name, _predicate_args(builder, call)):
+            num, den = sympy.fraction(sympy.together(q))
+            m.conclusions.append(sympy.expand(num))
+            if not den.is_number:  # the conclusion's quantities are defined where den ≠ 0
+                m.ndg.append((sympy.expand(den), f"the quantities of {call.name} are defined"))
     return m
 
 

@@ -21,20 +21,21 @@ class Deadline:
     True
     """
 
-    def __init__(self, seconds=None):
-        self.start = time.perf_counter()
+    def __init__(self, seconds=None, clock=time.perf_counter):
+        self.clock = clock  # time.process_time in a worker: a budget of CPU seconds, whatever the load
+        self.start = clock()
         self.seconds = seconds
 
     @property
     def expired(self):
-        return self.seconds is not None and time.perf_counter() - self.start >= self.seconds
+        return self.seconds is not None and self.clock() - self.start >= self.seconds
 
     def check(self):
         if self.expired:
             raise Timeout(f"time budget of {self.seconds} s spent")
 
     def elapsed(self):
-        return time.perf_counter() - self.start
+        return self.clock() - self.start
 
 
 @dataclass

@@ -1,7 +1,10 @@
 """Run proving methods with a time budget and over the corpus.
 
-A sympy call cannot be interrupted, so each method runs in a forked worker process that is terminated
-when its budget (default 10 s) is spent; the methods also check a cooperative :class:`Deadline`.
+A sympy call cannot be interrupted, so each method runs in a forked worker process that is killed when
+its budget (default 10 s) is spent; the methods also check a cooperative :class:`Deadline`. The budget
+is CPU time of the worker (``RLIMIT_CPU``; the kernel ends the process), so that a proof gets the same
+10 s on a machine shared with other jobs; a wall-clock limit of ``WALL_FACTOR`` budgets is a safety net
+for a worker that waits instead of computing. The seconds reported are the worker's CPU seconds.
 
 Examples
 --------
@@ -11,7 +14,9 @@ Examples
 'proved'
 """
 
+import math
 import multiprocessing
+import resource
 import time
 from importlib import resources
 from pathlib import Path
@@ -21,6 +26,7 @@ from .statement import load_statement
 
 METHODS = ("wu", "groebner", "area", "binomial", "numeric")
 DEFAULT_TIMEOUT = 10.0
+WALL_FACTOR = 10
 
 
 def method_function(method):
@@ -39,8 +45,8 @@ def method_function(method):
     return table[method]
 
 
-def _run_inline(statement, method, timeout):
-    deadline = Deadline(timeout)
+def _run_inline(statement, method, timeout, clock=time.perf_counter):
+    deadline = Deadline(timeout, clock)
     try:
         return method_function(method)(statement, deadline)
     except Timeout as exc:
@@ -51,7 +57,10 @@ def _run_inline(statement, method, timeout):
 
 
 def _worker(conn, statement, method, timeout):
-    conn.send(_run_inline(statement, method, timeout).to_dict())
+    if timeout is not None:  # the kernel stops the worker once its CPU budget is spent (SIGXCPU)
+        soft = int(math.ceil(timeout)) + 1
+        resource.setrlimit(resource.RLIMIT_CPU, (soft, resource.getrlimit(resource.RLIMIT_CPU)[1]))
+    conn.send(_run_inline(statement, method, timeout, time.process_time).to_dict())
     conn.close()
 
 
@@ -68,18 +77,26 @@ def prove(statement, method="wu", timeout=DEFAULT_TIMEOUT, isolate=True):
         return _run_inline(statement, method, timeout)
     ctx = multiprocessing.get_context("fork")
     parent, child = ctx.Pipe(duplex=False)
-    start = time.perf_counter()
     proc = ctx.Process(target=_worker, args=(child, statement, method, timeout), daemon=True)
     proc.start()
     child.close()
-    result = parent.recv() if parent.poll(timeout + 1.0) else None
+    result = None
+    wall = None if timeout is None else WALL_FACTOR * timeout + 5.0
+    if parent.poll(wall):
+        try:
+            result = parent.recv()
+        except EOFError:  # the worker was killed at its CPU limit before answering
+            result = None
     proc.join(0.5)
     if proc.is_alive():
         proc.terminate()
         proc.join()
     if result is None:
-        reason = f"no answer within {timeout} s (worker terminated)"
-        return Proof(statement.name, method, "timeout", seconds=time.perf_counter() - start, reason=reason)
+        reason = f"no answer within {timeout} s of CPU time (worker killed)"
+        return Proof(statement.name, method, "timeout", seconds=float(timeout), reason=reason)
+    if result["seconds"] > timeout and result["status"] != "timeout":
+        reason = f"{result['status']} after {result['seconds']:.2f} s, beyond the budget of {timeout} s"
+        return Proof(statement.name, method, "timeout", seconds=result["seconds"], reason=reason)
     return Proof(**result)
 
 

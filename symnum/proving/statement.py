@@ -99,6 +99,7 @@ PREDICATES = {
     "equal_products": -4,  # a multiple of 4 points: |P1P2|²…|Pk-1Pk|² (first half) = (second half)
     "ptolemy": 4,
     "pythagoras": 3,
+    "vanishes": 1,  # a quantity tree (model.quantity) that vanishes; built by the GCLC reader, not parsed
 }
 HEADERS = ("theorem", "expect", "source", "note", "normalize")
 
@@ -464,6 +465,11 @@ def _check_predicate(call, kinds, path):
         raise StatementSyntaxError(f"{call.name} takes a multiple of {-arity} points", *where)
     if arity > 0 and len(call.args) != arity:
         raise StatementSyntaxError(f"{call.name} takes {arity} arguments, {len(call.args)} given", *where)
+    if call.name == "vanishes":
+        for name in _tree_points(call.args[0]):
+            if kinds.get(name) != "p":
+                raise StatementSyntaxError(f"{call.name}: {name} is not a defined point", *where)
+        return
     for i, arg in enumerate(call.args):
         if call.name == "ratio" and i == 4:
             if isinstance(arg, (str, Call)):
@@ -471,6 +477,14 @@ def _check_predicate(call, kinds, path):
             continue
         if not isinstance(arg, str) or kinds.get(arg) != "p":
             raise StatementSyntaxError(f"{call.name}: {arg} is not a defined point", *where)
+
+
+def _tree_points(tree):
+    if isinstance(tree, str):
+        return {tree}
+    if isinstance(tree, tuple):
+        return set().union(set(), *(_tree_points(a) for a in tree[1:]))
+    return set()
 
 
 def load_statement(path):

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 KINDS = ("exact", "statistical", "qualitative")
+#: Folders of ``papers/`` whose item ids have a shorter prefix (``gclc:corpus`` is in ``papers/gclc-corpus``).
+FOLDERS = {"gclc": "gclc-corpus"}
 _REGISTRY = {}
 _LOADED = set()
 _BROKEN = {}  # script path -> traceback of the error that stopped it loading
@@ -51,7 +53,8 @@ class Item:
 
     @property
     def thesis(self):
-        return self.id.split(":", 1)[0]
+        """The folder of ``papers/`` that holds the item (its id prefix, or :data:`FOLDERS` of it)."""
+        return folder(self.id.split(":", 1)[0])
 
     @property
     def name(self):
@@ -94,6 +97,17 @@ def item(id, *, kind, title=""):
     return register
 
 
+def folder(prefix):
+    """The ``papers/`` folder of an id prefix (``"gclc"`` → ``"gclc-corpus"``; a thesis name is its own).
+
+    Examples
+    --------
+    >>> folder("gclc"), folder("richard2011")
+    ('gclc-corpus', 'richard2011')
+    """
+    return FOLDERS.get(prefix, prefix)
+
+
 def unregister(id):
     """Remove item `id` from the registry (used by tests and doctests)."""
     _REGISTRY.pop(id, None)
@@ -122,7 +136,11 @@ def select(patterns):
     """
     chosen = {}
     for pattern in patterns:
-        hits = [it for it in items() if fnmatch.fnmatchcase(it.id, pattern) or it.thesis == pattern]
+        hits = [
+            it
+            for it in items()
+            if fnmatch.fnmatchcase(it.id, pattern) or pattern in (it.thesis, it.id.split(":")[0])
+        ]
         if not hits:
             raise UnknownItemError(_unknown_message(pattern))
         chosen.update((it.id, it) for it in hits)

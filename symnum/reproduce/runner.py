@@ -232,7 +232,8 @@ def _write_thesis_reports(root, reports):
     """Write ``papers/<thesis>/out/report.md``: the printed values beside ours, for each thesis run."""
     for thesis in sorted({r.id.split(":")[0] for r in reports}):
         mine = Report([r for r in reports if r.id.startswith(thesis + ":")])
-        atomic_write(root / thesis / "out" / "report.md", f"# {thesis}\n\n```\n{mine.table()}\n```\n")
+        report = f"# {thesis}\n\n```\n{mine.table()}\n```\n"
+        atomic_write(root / registry.folder(thesis) / "out" / "report.md", report)
 
 
 def _short(value, width=36):

@@ -17,6 +17,8 @@ EXPRESSIONS = {
     "rational": (x**2 + y + 1) / (1 + x**2 + y**2 + z**4),
     "trigonometric": (sympy.sin(x) ** 3 * sympy.cos(y) + sympy.cos(z * x)) / (2 + sympy.sin(y + z)),
     "mixed": sympy.exp(x / 4) * sympy.sqrt(1 + y**2) - sympy.pi * sympy.tan(z / 3),
+    # small powers are printed as products: in a denominator they must stay one factor
+    "inverse_powers": y / x**3 + z / (x * y) ** 4 - 1 / z**3 + x**3 / (y**4 * z**3),
 }
 
 

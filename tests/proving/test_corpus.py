@@ -1,4 +1,4 @@
-"""The corpus: every true theorem proved by one method within 10 s, no false statement ever proved."""
+"""The corpus: every true theorem proved by one method, no false statement ever proved."""
 
 import pytest
 
@@ -14,9 +14,9 @@ FASTEST = {"segments-on-circle": "groebner", "miquel": "area"}
 
 @pytest.mark.parametrize("st", TRUE, ids=[s.name for s in TRUE])
 def test_true_theorem_proved_by_its_fastest_method(st):
-    p = prove(st, FASTEST.get(st.name, "wu"), timeout=10)
+    # a generous budget: the machine is shared; speed is measured in benchmarks/proving.py, not here
+    p = prove(st, FASTEST.get(st.name, "wu"), timeout=60)
     assert p.status == "proved", p
-    assert p.seconds < 10
 
 
 @pytest.mark.parametrize("st", FALSE, ids=[s.name for s in FALSE])
