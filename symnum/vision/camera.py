@@ -21,6 +21,7 @@ __all__ = [
     "look_at",
     "calibration_target",
     "add_noise",
+    "hartley_normaliser",
     "synthetic_views",
 ]
 
@@ -226,6 +227,29 @@ def add_noise(points, sigma, rng=None):
     rng = np.random.default_rng(rng)
     points = np.asarray(points, dtype=float)
     return points + sigma * rng.standard_normal(points.shape) if sigma else points.copy()
+
+
+def hartley_normaliser(points):
+    """Hartley's normalising similarity of each batch of 2D points: centroid to 0, mean distance √2.
+
+    Returns ``(..., 3, 3)`` for points ``(..., n, 2)``; used before every linear estimate from pixels
+    (the 8-point method, vanishing points) so that the design matrices are well conditioned.
+
+    Examples
+    --------
+    >>> x = np.array([[0.0, 0.0], [2.0, 0.0], [5.0, 3.0]])
+    >>> y = (hartley_normaliser(x) @ np.c_[x, np.ones(3)].T).T[:, :2]
+    >>> bool(np.allclose(y.mean(axis=0), 0)), bool(np.isclose(np.linalg.norm(y, axis=1).mean(), np.sqrt(2)))
+    (True, True)
+    """
+    points = np.asarray(points, dtype=float)
+    mean = points.mean(axis=-2)
+    scale = np.sqrt(2) / np.linalg.norm(points - mean[..., None, :], axis=-1).mean(axis=-1)
+    T = np.zeros(points.shape[:-2] + (3, 3))
+    T[..., 0, 0] = T[..., 1, 1] = scale
+    T[..., :2, 2] = -scale[..., None] * mean
+    T[..., 2, 2] = 1.0
+    return T
 
 
 def synthetic_views(n_views=3, intrinsics=THESIS_INTRINSICS, rng=None, distance=600.0, spread=0.35):

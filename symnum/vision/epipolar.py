@@ -11,6 +11,7 @@ import numpy as np
 import sympy as sp
 
 from symnum import polys
+from symnum.vision.camera import hartley_normaliser
 
 __all__ = [
     "skew",
@@ -113,17 +114,6 @@ def epipolar_distances(F, x1, x2):
     return np.concatenate([d2, d1], axis=-1)
 
 
-def _normaliser(x):
-    """Hartley's normalising similarity: centroid to 0, mean distance √2."""
-    mean = x.mean(axis=-2)
-    scale = np.sqrt(2) / np.linalg.norm(x - mean[..., None, :], axis=-1).mean(-1)
-    T = np.zeros(x.shape[:-2] + (3, 3))
-    T[..., 0, 0] = T[..., 1, 1] = scale
-    T[..., :2, 2] = -scale[..., None] * mean
-    T[..., 2, 2] = 1
-    return T
-
-
 def _design(h1, h2):
     """Rows of the linear system m'ᵀ F m = 0 in the 9 entries of F (row-major)."""
     return np.einsum("...ni,...nj->...nij", h2, h1).reshape(h1.shape[:-1] + (9,))
@@ -151,7 +141,7 @@ def eight_point(x1, x2):
     True
     """
     x1, x2 = np.asarray(x1, dtype=float), np.asarray(x2, dtype=float)
-    T1, T2 = _normaliser(x1), _normaliser(x2)
+    T1, T2 = hartley_normaliser(x1), hartley_normaliser(x2)
     h1 = np.einsum("...ij,...nj->...ni", T1, _homogeneous(x1))
     h2 = np.einsum("...ij,...nj->...ni", T2, _homogeneous(x2))
     f = np.linalg.svd(_design(h1, h2))[2][..., -1, :].reshape(x1.shape[:-2] + (3, 3))
@@ -183,7 +173,7 @@ def seven_point(x1, x2, solver="bezout"):
     True
     """
     x1, x2 = np.asarray(x1, dtype=float), np.asarray(x2, dtype=float)
-    T1, T2 = _normaliser(x1), _normaliser(x2)
+    T1, T2 = hartley_normaliser(x1), hartley_normaliser(x2)
     h1 = _homogeneous(x1) @ T1.T
     h2 = _homogeneous(x2) @ T2.T
     vh = np.linalg.svd(_design(h1, h2), full_matrices=True)[2]

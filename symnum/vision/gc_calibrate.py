@@ -285,11 +285,16 @@ def fit_line(points):
     return np.array([normal[0], normal[1], -normal @ c])
 
 
-def _similarity(xy):
-    """3×3 similarity moving the centroid of 2D points to 0 and their RMS radius to √2."""
+def _centre_scale(xy):
+    """Centroid c of 2D points and the scale s that makes their RMS radius √2 about it."""
     xy = np.asarray(xy, dtype=float)
     c = xy.mean(axis=0)
-    s = np.sqrt(2.0) / np.sqrt(((xy - c) ** 2).sum(axis=1).mean())
+    return c, np.sqrt(2.0) / np.sqrt(((xy - c) ** 2).sum(axis=1).mean())
+
+
+def _similarity(xy):
+    """3×3 similarity moving the centroid of 2D points to 0 and their RMS radius to √2."""
+    c, s = _centre_scale(xy)
     return np.array([[s, 0, -s * c[0]], [0, s, -s * c[1]], [0, 0, 1.0]])
 
 
@@ -347,9 +352,7 @@ class _Frame:
 
 def _frame(scene):
     T = [_similarity(np.array(list(scene.images[k].values()))) for k in range(scene.n_cameras)]
-    xz = np.array(list(scene.map_points.values()), dtype=float)
-    c = xz.mean(axis=0)
-    s = np.sqrt(2.0) / np.sqrt(((xz - c) ** 2).sum(axis=1).mean())
+    c, s = _centre_scale(list(scene.map_points.values()))
     y0 = float(np.mean(list(scene.heights.values()))) if scene.heights else 0.0
     # Keeps the vertical axis and angles: X' = s(X − c_X), Y' = s(Y − y0), Z' = s(Z − c_Z).
     D = np.array([[s, 0, 0, -s * c[0]], [0, s, 0, -s * y0], [0, 0, s, -s * c[1]], [0, 0, 0, 1.0]])

@@ -34,7 +34,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.spatial.transform import Rotation
 
-from .camera import add_noise
+from .camera import add_noise, hartley_normaliser
 
 __all__ = [
     "TRUE_INTRINSICS",
@@ -173,17 +173,6 @@ def project_box(K, R, centre, dims):
     return h[..., :2] / h[..., 2:3]
 
 
-def _normalising_transform(points):
-    """Hartley's similarity (centroid to 0, mean distance √2) of each batch of points, ``(..., 3, 3)``."""
-    mean = points.mean(axis=-2)
-    scale = np.sqrt(2) / np.linalg.norm(points - mean[..., None, :], axis=-1).mean(axis=-1)
-    T = np.zeros(points.shape[:-2] + (3, 3))
-    T[..., 0, 0] = T[..., 1, 1] = scale
-    T[..., :2, 2] = -scale[..., None] * mean
-    T[..., 2, 2] = 1.0
-    return T
-
-
 def vanishing_points(points):
     """Linear estimate of the three vanishing points of the box's edge directions (Alg. 7 step 4).
 
@@ -215,7 +204,7 @@ def vanishing_points(points):
     finite = np.isfinite(points).all(axis=(-2, -1))
     # LAPACK's SVD fails on NaN: compute on stand-in points, then mark those instances NaN.
     points = np.where(finite[..., None, None], points, CODES[:, :2] + 0.3 * CODES[:, 2:])
-    T = _normalising_transform(points)
+    T = hartley_normaliser(points)
     h = np.einsum("...ij,...lj->...li", T, np.concatenate([points, np.ones(points.shape[:-1] + (1,))], -1))
     lines = np.cross(h[..., EDGES[..., 0], :], h[..., EDGES[..., 1], :])  # (..., 3, 4, 3)
     lines = lines / np.linalg.norm(lines[..., :2], axis=-1, keepdims=True)
