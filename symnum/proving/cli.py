@@ -6,7 +6,7 @@ from pathlib import Path
 
 from symnum._io import atomic_write
 
-from .runner import DEFAULT_TIMEOUT, METHODS, load_corpus, prove, prove_all, run_corpus
+from .runner import DEFAULT_TIMEOUT, METHODS, load_corpus, method_summary, prove, prove_all, run_corpus
 from .statement import StatementSyntaxError, load_statement
 
 
@@ -94,19 +94,15 @@ def _print_row(methods):
 
 def summary(rows, methods):
     """Per method: proved / disproved / unknown / timeout counts, median and maximum time."""
-    import numpy as np
-
     lines = [
         "",
         f"{'method':10s} {'proved':>7s} {'disproved':>9s} {'unknown':>7s} {'timeout':>7s} {'median s':>9s} {'max s':>7s}",  # noqa: E501
     ]
     for m in methods:
-        st = [r["methods"][m]["status"] for r in rows]
-        t = [r["methods"][m]["seconds"] for r in rows]
-        counts = [st.count(s) for s in ("proved", "disproved", "unknown", "timeout")]
+        r = method_summary(rows, m)
         lines.append(
-            f"{m:10s} {counts[0]:7d} {counts[1]:9d} {counts[2]:7d} {counts[3]:7d} "
-            f"{np.median(t):9.3f} {max(t):7.2f}"
+            f"{m:10s} {r['proved']:7d} {r['disproved']:9d} {r['unknown']:7d} {r['timeout']:7d} "
+            f"{r['median_seconds']:9.3f} {r['max_seconds']:7.2f}"
         )
     true_rows = [r for r in rows if r["expect"]]
     proved_any = sum(any(v["status"] == "proved" for v in r["methods"].values()) for r in true_rows)

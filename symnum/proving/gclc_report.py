@@ -24,13 +24,10 @@ Examples
 (1, [])
 """
 
-import math
 from pathlib import Path
 
-import numpy as np
-
 from .gclc import GclcError, numeric_residual
-from .runner import DEFAULT_TIMEOUT, METHODS, run_corpus
+from .runner import DEFAULT_TIMEOUT, METHODS, method_summary, run_corpus
 
 #: Relative tolerance of the check at the file's coordinates (see :func:`file_check`).
 FILE_TOL = 1e-9
@@ -110,22 +107,7 @@ def unproved_reason(row, errors, checks, methods):
 
 def summary(theorem_rows, methods):
     """Per method: counts of proved / disproved / unknown / timeout / error, median and max times."""
-    out = {}
-    for m in methods:
-        cells = [t["methods"][m] for t in theorem_rows]
-        times = [c["seconds"] for c in cells]
-        proved = [c["seconds"] for c in cells if c["status"] == "proved"]
-        counts = {
-            s: sum(c["status"] == s for c in cells)
-            for s in ("proved", "disproved", "unknown", "timeout", "error")
-        }
-        out[m] = {
-            **counts,
-            "not_proved": len(cells) - counts["proved"],
-            "median_seconds": float(np.median(times)) if times else math.nan,
-            "median_proof_seconds": float(np.median(proved)) if proved else math.nan,
-            "max_seconds": max(times) if times else math.nan,
-        }
+    out = {m: method_summary(theorem_rows, m) for m in methods}
     out["any"] = {"proved": sum(bool(t["proved_by"]) for t in theorem_rows), "theorems": len(theorem_rows)}
     return out
 

@@ -139,3 +139,29 @@ def run_corpus(methods=METHODS, timeout=DEFAULT_TIMEOUT, statements=None, progre
         if progress:
             progress(rows[-1])
     return rows
+
+
+#: Every status a method can report for a statement.
+STATUSES = ("proved", "disproved", "unknown", "timeout", "error")
+
+
+def method_summary(rows, method):
+    """Counts of each status and the times of one method over rows shaped like :func:`run_corpus`'s.
+
+    Returns ``{"proved", "disproved", "unknown", "timeout", "error", "not_proved", "median_seconds",
+    "median_proof_seconds", "max_seconds"}`` (times in seconds; NaN without rows or proofs).
+    """
+    import math
+    import statistics
+
+    cells = [r["methods"][method] for r in rows]
+    times = [c["seconds"] for c in cells]
+    proofs = [c["seconds"] for c in cells if c["status"] == "proved"]
+    counts = {s: sum(c["status"] == s for c in cells) for s in STATUSES}
+    return {
+        **counts,
+        "not_proved": len(cells) - counts["proved"],
+        "median_seconds": statistics.median(times) if times else math.nan,
+        "median_proof_seconds": statistics.median(proofs) if proofs else math.nan,
+        "max_seconds": max(times) if times else math.nan,
+    }
