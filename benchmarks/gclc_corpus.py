@@ -17,9 +17,7 @@ from symnum.proving.gclc import read_collection
 from symnum.proving.gclc_report import format_row, header, run_gclc
 from symnum.proving.runner import METHODS
 
-COLLECTION = (
-    Path(__file__).resolve().parents[1] / ".." / "shared" / "corpora" / "gclc" / "samples" / "samples_prover"
-) / "GoranPredovicCollection"
+COLLECTION = "gclc:GoranPredovicCollection"
 #: GCLC on this collection (issue 10): theorems proved per method, median proof time
 GCLC = {"any": 86, "wu": 84, "groebner": 43, "area": 32, "median_proof_seconds": 0.01}
 TARGETS = {"any": 98, "wu": 84, "groebner": 60, "area": 40, "median_proof_seconds": 0.5}
@@ -31,7 +29,7 @@ def main(argv=None):
     ap.add_argument("--methods", default=",".join(METHODS))
     ap.add_argument("--json", help="write the full report (rows per conjecture and per theorem)")
     ap.add_argument("--limit", type=int, help="only the first N files (a smoke run)")
-    ap.add_argument("--dir", default=str(COLLECTION))
+    ap.add_argument("--dir", default=COLLECTION, help="a folder or a corpus name (default %(default)s)")
     args = ap.parse_args(argv)
     methods = tuple(args.methods.split(","))
     theorems = read_collection(args.dir)[: args.limit]

@@ -1,6 +1,7 @@
 """GCLC's prover collection (issue 10): every theorem of the GoranPredovicCollection, every method, 10 s each.
 
-The 104 files of GCLC's ``samples_prover/GoranPredovicCollection`` are read by our own reader
+The 104 files of GCLC's ``samples_prover/GoranPredovicCollection`` (shipped with symnum,
+:mod:`symnum.proving.corpora`) are read by our own reader
 (:mod:`symnum.proving.gclc`) and each conjecture is given to every method with a 10 s budget (a worker
 process killed at the deadline). One row per theorem (a file is proved by a method when all its
 conjectures are), a summary per method, and the reason for each theorem no method proves. GCLC's own
@@ -12,7 +13,6 @@ method (about 15 minutes on one core).
 """
 
 import json
-import os
 from pathlib import Path
 
 import pandas as pd
@@ -23,21 +23,7 @@ from symnum.proving.gclc_report import run_gclc
 from symnum.proving.runner import METHODS
 from symnum.reproduce import item
 
-COLLECTION = (
-    Path(
-        os.environ.get(
-            "SYMNUM_GCLC",
-            Path(__file__).resolve().parents[2]
-            / ".."
-            / "shared"
-            / "corpora"
-            / "gclc"
-            / "samples"
-            / "samples_prover",
-        )
-    )
-    / "GoranPredovicCollection"
-)
+COLLECTION = "gclc:GoranPredovicCollection"
 QUICK_STEP = 13
 QUICK_METHODS = ("wu", "groebner", "area")
 TIMEOUT = 10.0
@@ -65,10 +51,6 @@ def tables(report, methods):
 
 @item("gclc:corpus", kind="statistical", title="GCLC's 104-theorem collection: proved per method vs GCLC")
 def compute(ctx):
-    if not COLLECTION.is_dir():
-        raise FileNotFoundError(
-            f"GCLC collection not found at {COLLECTION} (set SYMNUM_GCLC to samples_prover)"
-        )
     theorems = read_collection(COLLECTION)
     chosen = theorems[::QUICK_STEP] if ctx.quick else theorems
     methods = QUICK_METHODS if ctx.quick else METHODS

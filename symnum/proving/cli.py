@@ -16,7 +16,12 @@ def add_parser(sub):
     p.add_argument("file", nargs="?", metavar="FILE", help="a statement file (.thm)")
     p.add_argument("--method", action="append", choices=METHODS, help="method(s) to run (default: all)")
     p.add_argument("--corpus", action="store_true", help="run the shipped corpus")
-    p.add_argument("--gclc", metavar="DIR", help="run every conjecture of the GCLC files (*.gcl) under DIR")
+    p.add_argument(
+        "--gclc",
+        metavar="DIR",
+        help="run every conjecture of the GCLC files (*.gcl) under DIR, a folder or a shipped corpus "
+        "(gclc:GoranPredovicCollection, gclc:samples_prover)",
+    )
     p.add_argument("--json", metavar="FILE", help="with --corpus or --gclc: write the results as JSON")
     p.add_argument(
         "--timeout",
@@ -60,12 +65,18 @@ def main(parser, args):
 def _gclc(args, methods):
     """``--gclc DIR``: one row per theorem, the per-method summary, the unproved theorems and why."""
     from . import gclc_report
+    from .corpora import CorpusNotFoundError, corpus_path, is_corpus_name
     from .gclc import read_collection
 
-    if not Path(args.gclc).is_dir():
+    try:
+        folder = corpus_path(args.gclc) if is_corpus_name(args.gclc) else Path(args.gclc)
+    except CorpusNotFoundError as exc:
+        print(f"symnum prove: --gclc: {exc}", file=sys.stderr)
+        return 2
+    if not folder.is_dir():
         print(f"symnum prove: --gclc {args.gclc}: not a directory", file=sys.stderr)
         return 2
-    theorems = read_collection(args.gclc)
+    theorems = read_collection(folder)
     if not theorems:
         print(f"symnum prove: --gclc {args.gclc}: no *.gcl file", file=sys.stderr)
         return 2

@@ -54,6 +54,7 @@ from pathlib import Path
 
 import sympy
 
+from .corpora import corpus_path, is_corpus_name
 from .model import QUANTITIES, RELATIONS, DegenerateConstruction, quantity
 from .statement import Call, Statement, Step, _check
 
@@ -687,7 +688,13 @@ def read_gclc(path):
 
 
 def gclc_paths(directory):
-    """The ``*.gcl`` files under `directory` (recursively), sorted."""
+    """The ``*.gcl`` files under `directory` (recursively), sorted.
+
+    `directory` is a folder or the name of a shipped corpus (``gclc:GoranPredovicCollection``, see
+    :mod:`symnum.proving.corpora`).
+    """
+    if is_corpus_name(directory):
+        directory = corpus_path(directory)
     return sorted(Path(directory).rglob("*.gcl"))
 
 

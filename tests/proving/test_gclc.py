@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from symnum.proving import parse_statement, prove
+from symnum.proving.corpora import corpus_path
 from symnum.proving.gclc import (
     GclcError,
     conjecture_statement,
@@ -19,9 +20,8 @@ from symnum.proving.gclc import (
 )
 from symnum.proving.gclc_report import FILE_TOL, run_gclc
 
-GCLC = Path(__file__).resolve().parents[2] / ".." / "shared" / "corpora" / "gclc"
-PROVER = GCLC / "samples" / "samples_prover"
-COLLECTION = PROVER / "GoranPredovicCollection"
+PROVER = corpus_path("gclc:samples_prover")
+COLLECTION = corpus_path("gclc:GoranPredovicCollection")
 #: conjectures false as written in the file (papers/gclc-corpus/ERRATA.md), with the intended one
 FALSE_AS_WRITTEN = {("thm_0930_NinePointsCircleExists", 0): ("perpendicular", "E", "G", "E", "M")}
 #: a cheap subset for the default swapped-points test (the whole collection runs under --runslow):
@@ -35,8 +35,6 @@ QUICK = (
 
 
 def _collection():
-    if not COLLECTION.is_dir():
-        pytest.fail(f"GCLC corpus not found at {COLLECTION.resolve()} (expected ../shared/corpora/gclc)")
     return read_collection(COLLECTION)
 
 
