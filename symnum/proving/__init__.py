@@ -46,29 +46,21 @@ from .gclc import (
     swapped_conjecture,
 )
 from .gclc_report import run_gclc
-from .methods import (
-    elimination_ideal,
-    generic_ideal_member,
-    holds_on_some_branch,
-    prove_groebner,
-    prove_numeric,
-    prove_wu,
-    rabinowitsch,
-    wu_components,
-)
+from .groebner import elimination_ideal, generic_ideal_member, prove_groebner, rabinowitsch
+from .methods import holds_on_some_branch, prove_numeric, prove_wu, wu_components
 from .model import (
     DegenerateConstruction,
     FloatBackend,
     NotSupported,
     coordinate_model,
     quantity,
-    vector_model,
 )
 from .noisy import conclusion_drift, constraint_rank, inconsistency, project
 from .order import Description, build_in_order, constructive_order, reducing_set
 from .proof import Deadline, Proof, Timeout
 from .runner import METHODS, corpus_dir, corpus_paths, load_corpus, prove, prove_all, run_corpus
 from .statement import Statement, StatementSyntaxError, load_statement, parse_statement
+from .vectors import VectorBackend, vector_model
 from .wu import basic_set, characteristic_set, initial, pclass, prem, remainder, split
 
 __all__ = [
@@ -134,6 +126,7 @@ __all__ = [
     "remainder",
     "run_corpus",
     "split",
+    "VectorBackend",
     "vector_model",
     "wu_components",
 ]

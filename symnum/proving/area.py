@@ -1,7 +1,7 @@
 """The Chou–Gao–Zhang vector (area) method (Bondyfalat 2000, III §1.2.2, Props 3–6, Example 6).
 
 Points are vectors from the first free point O; constructed points are rules in the earlier points
-(:class:`~symnum.proving.model.VectorBackend`); the conclusion is an expression in the invariants
+(:class:`~symnum.proving.vectors.VectorBackend`); the conclusion is an expression in the invariants
 ``[P,Q] = |OP, OQ|`` (2-D determinant, a signed double area) and ``<P,Q>`` (dot product, the
 Pythagoras differences). Constructed points are eliminated in reverse construction order; what remains
 involves free points only and is checked in coordinates of the free points.
@@ -27,8 +27,9 @@ Examples
 
 import sympy
 
-from .model import DegenerateConstruction, NotSupported, vector_model
+from .model import DegenerateConstruction, NotSupported
 from .proof import Deadline, Proof
+from .vectors import vector_model
 
 
 def _substitute(backend, name, expr):

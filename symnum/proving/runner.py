@@ -31,11 +31,11 @@ WALL_FACTOR = 10
 
 def method_function(method):
     """The ``prove_<method>(statement, deadline)`` function of a method name."""
-    from . import area, binomial, methods
+    from . import area, binomial, groebner, methods
 
     table = {
         "wu": methods.prove_wu,
-        "groebner": methods.prove_groebner,
+        "groebner": groebner.prove_groebner,
         "numeric": methods.prove_numeric,
         "area": area.prove_area,
         "binomial": binomial.prove_binomial,
