@@ -46,7 +46,13 @@ import flint
 import sympy
 
 #: monomial orders by their FLINT names, with SymPy's aliases
-ORDERS = {"lex": "lex", "deglex": "deglex", "grlex": "deglex", "degrevlex": "degrevlex", "grevlex": "degrevlex"}
+ORDERS = {
+    "lex": "lex",
+    "deglex": "deglex",
+    "grlex": "deglex",
+    "degrevlex": "degrevlex",
+    "grevlex": "degrevlex",
+}
 _NMOD_LIMIT = 2**63
 
 
@@ -96,7 +102,7 @@ def _names(symbols):
     return names, syms
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _context(kind, names, order, p):
     if kind == "ZZ":
         return flint.fmpz_mpoly_ctx.get(names, order)
@@ -467,7 +473,9 @@ class PolyElement:
         return not self.raw.is_zero()
 
     def __neg__(self):
-        return PolyElement(self.ring, -self.raw, self.den) if self.den is not None else self.ring._new(-self.raw)
+        return (
+            PolyElement(self.ring, -self.raw, self.den) if self.den is not None else self.ring._new(-self.raw)
+        )
 
     def __pos__(self):
         return self
@@ -641,7 +649,9 @@ class PolyElement:
         unit, factors = self.raw.factor()
         R = self.ring
         if R.kind != "QQ(u)":
-            return R.constant(unit if R.kind != "GF" else int(unit)), [(R._new(f), int(e)) for f, e in factors]
+            return R.constant(unit if R.kind != "GF" else int(unit)), [
+                (R._new(f), int(e)) for f, e in factors
+            ]
         u = R.ctx.constant(int(unit))
         keep = []
         for f, e in factors:
