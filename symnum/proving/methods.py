@@ -18,10 +18,15 @@ Examples
 ('proved', 'unknown')
 """
 
+import math
+from dataclasses import dataclass, field
+
 import numpy as np
 import sympy
 
 from symnum import kernels
+from symnum.polys import triangular
+from symnum.polys.triangular import TriangularSet, coefficients_raw
 
 from . import wu
 from .model import DegenerateConstruction, NotSupported, coordinate_model
@@ -35,7 +40,7 @@ def _proof(st, method, status, deadline, **kw):
 
 
 def _algebraic(st):
-    """Order, hypotheses, declared NDG and conclusions of an algebraic statement."""
+    """Order, hypotheses, declared NDG and conclusions of an algebraic statement (SymPy)."""
     order = list(st.params) + list(st.variables)
     hyps = [p for _, p in st.hypotheses]
     ndg = [p for _, p in st.nondegenerate]
@@ -43,54 +48,137 @@ def _algebraic(st):
     return order, hyps, ndg, concl
 
 
+def algebraic_polynomials(st):
+    """The ring (``PolyRing(reversed(order), "ZZ")``) and the hypotheses, declared NDG and conclusions
+    of an algebraic statement as its elements, denominators cleared (a polynomial and its integer
+    multiples vanish together)."""
+    order, hyps, ndg, concl = _algebraic(st)
+    R, polys = wu.to_ring(order, hyps + ndg + concl, "QQ")
+    ring = wu.to_ring(order, (), "ZZ")[0]
+    polys = [_integral(p, ring) for p in polys]
+    a, b = len(hyps), len(hyps) + len(ndg)
+    return order, ring, polys[:a], polys[a:b], polys[b:]
+
+
+def _integral(p, ring):
+    """An element of a ℚ ring as one of the ℤ ring `ring`, times the lcm of its denominators."""
+    scale = math.lcm(*(int(c.q) for c in p.raw.coeffs()))
+    return (p * scale).set_ring(ring)
+
+
 def _plain(expr, width=90):
     text = str(expr)
     return text if len(text) <= width else text[: width - 3] + "..."
 
 
-def _short(expr, width=90):
-    text = str(sympy.factor(expr)) if len(str(expr)) < 400 else str(expr)
+def _factored(p):
+    """Text of a polynomial as the product of its irreducible factors (the engine's factorisation)."""
+    unit, factors = p.factor()
+    parts = [f"({f})" if len(f) > 1 else str(f) for f, _ in factors]
+    parts = [t if e == 1 else f"{t}**{e}" for t, (_, e) in zip(parts, factors, strict=True)]
+    unit = str(unit)
+    if not parts:
+        return unit
+    if unit in ("1", "-1"):
+        return ("-" if unit == "-1" else "") + "*".join(parts)
+    return "*".join([unit if len(unit.split()) == 1 else f"({unit})"] + parts)
+
+
+def _short(p, width=90):
+    """A polynomial (engine element) as readable text: factored when it is short, cut at `width`."""
+    text = str(p)
+    if not p.is_zero() and len(text) < 400:
+        text = _factored(p)
     return text if len(text) <= width else text[: width - 3] + "..."
+
+
+def _factors(p, order=None):
+    """Non-constant factors of an initial (the NDG conditions it stands for; engine elements)."""
+    if p.is_coefficient() and p.raw.is_constant():
+        return []
+    return [f for f, _ in p.factor()[1] if not f.raw.is_constant()]
 
 
 # ---------------------------------------------------------------------------------------------------
 # Wu
 
 
-def wu_components(st, deadline=None, split=True):
-    """Order, non-degenerate components (triangular sets) and NDG text of a statement (III §1.1.2).
+@dataclass
+class WuProblem:
+    """What Wu's method works on: the order, the ring, the hypotheses' chain and the conclusions."""
 
-    Constructive statements: the triangular set in construction order; quadratic elements are split by
-    factoring and by testing whether the new point can coincide with an earlier one (a degenerate
-    component in the sense of Definition 21, discarded). Algebraic statements: CharSet (Theorem 10) then
-    splitting by factorisation; components on which a declared NDG polynomial reduces to 0 are dropped.
+    order: list
+    ring: object
+    conclusions: list
+    ndg: list
+    chain: list = field(default_factory=list)
+    model: object = None
+    components: list = None  # algebraic statements and 'assume': CharSet then splitting, once
+    total: int = 1
+
+    @property
+    def splittable(self):
+        return self.components is None and self.model is not None and self.model.quadratic
+
+
+def wu_problem(st, deadline=None):
+    """The :class:`WuProblem` of a statement (the coordinate model is built once).
+
+    Constructive statements: the triangular set in construction order. Algebraic statements and
+    constructions with ``assume``: CharSet (Theorem 10) then splitting by factorisation; for algebraic
+    statements the components on which a declared NDG polynomial reduces to 0 are dropped.
     """
     deadline = deadline or Deadline(None)
     if st.is_algebraic:
-        order, hyps, ndg, concl = _algebraic(st)
-        chain = wu.characteristic_set(hyps, order, deadline)
-        comps = wu.split(chain, order, deadline)
-        keep = [c for c in comps if all(wu.remainder(s, c, order) != 0 for s in ndg)]
-        return order, keep, [f"{label}: {p} ≠ 0" for label, p in st.nondegenerate], concl, len(comps)
+        order, ring, hyps, ndg, concl = algebraic_polynomials(st)
+        p = WuProblem(order, ring, concl, [f"{label}: {q} ≠ 0" for label, q in st.nondegenerate])
+        comps = triangular.split(triangular.characteristic_set(hyps, deadline), deadline)
+        p.components = [c for c in comps if all(not triangular.remainder(s, c).is_zero() for s in ndg)]
+        p.total = len(comps)
+        return p
     m = coordinate_model(st)
-    order = list(m.params) + list(m.variables)
-    ndg_text = [f"{text}" for _, text in m.ndg]
+    p = WuProblem(m.order, m.ring, list(m.conclusions), [f"{text}" for _, text in m.ndg], model=m)
+    p.chain = [e.poly for e in m.chain]
     if m.assumptions:
-        chain = wu.characteristic_set(m.hypotheses, order, deadline)
-        if wu.pclass(chain[0], order) == 0:
+        chain = triangular.characteristic_set(m.hypotheses, deadline)
+        if triangular.pclass(chain[0]) == 0:
             raise DegenerateConstruction("the hypotheses are inconsistent (contradictory chain)")
-        comps = wu.split(chain, order, deadline)
-        return order, comps, ndg_text, m.conclusions, len(comps)
-    chain = [e.poly for e in m.chain]
-    if not m.quadratic or not split:
-        return order, [chain], ndg_text, m.conclusions, 1
-    comps, dropped = _split_constructive(m, order, deadline)
-    ndg_text += [f"{d} (degenerate component dropped)" for d in dropped]
-    return order, comps, ndg_text, m.conclusions, len(comps) + len(dropped)
+        p.components = triangular.split(chain, deadline)
+        p.total = len(p.components)
+    return p
 
 
-def _split_constructive(m, order, deadline):
-    """Split quadratic elements: factors over ℚ, and coincidences with earlier points (Lemma 27)."""
+def _components(p, deadline, split):
+    """Components, total count and NDG text of a problem (split: quadratic elements factored)."""
+    if p.components is not None:
+        return p.components, p.total, p.ndg
+    if not p.splittable or not split:
+        return [p.chain], 1, p.ndg
+    comps, dropped = _split_constructive(p.model, deadline)
+    ndg = p.ndg + [f"{d} (degenerate component dropped)" for d in dropped]
+    return comps, len(comps) + len(dropped), ndg
+
+
+def wu_components(st, deadline=None, split=True):
+    """Order, non-degenerate components (triangular sets) and NDG text of a statement (III §1.1.2).
+
+    Returns ``(order, components, ndg_text, conclusions, total)``: `order` the SymPy symbols (smallest
+    first), each component a list of engine polynomials of one ring (``PolyRing(reversed(order))``), the
+    conclusions elements of that ring, `total` the number of components before degenerate ones were
+    dropped. Constructive statements: the triangular set in construction order; quadratic elements are
+    split by factoring and by testing whether the new point can coincide with an earlier one (a
+    degenerate component in the sense of Definition 21, discarded). Algebraic statements: CharSet
+    (Theorem 10) then splitting by factorisation; components on which a declared NDG polynomial
+    reduces to 0 are dropped.
+    """
+    deadline = deadline or Deadline(None)
+    p = wu_problem(st, deadline)
+    comps, total, ndg = _components(p, deadline, split)
+    return p.order, comps, ndg, p.conclusions, total
+
+
+def _split_constructive(m, deadline):
+    """Split quadratic elements: factors over ℚ(u), and coincidences with earlier points (Lemma 27)."""
     comps, dropped = [[]], []
     for i, e in enumerate(m.chain):
         new = []
@@ -99,11 +187,11 @@ def _split_constructive(m, order, deadline):
             if e.degree < 2:
                 new.append(comp + [e.poly])
                 continue
-            factors = [f for f, _ in sympy.factor_list(e.poly)[1] if e.var in f.free_symbols]
+            factors = triangular.factor_member(e.poly)
             if len(factors) > 1:
-                new += [comp + [sympy.expand(f)] for f in factors]
+                new += [comp + [f] for f in factors]
                 continue
-            cof, why = _coincidence_factor(m, i, comp, order)
+            cof, why = _coincidence_factor(m, i, comp)
             if cof is None:
                 new.append(comp + [e.poly])
             else:
@@ -113,50 +201,75 @@ def _split_constructive(m, order, deadline):
     return comps, dropped
 
 
-def _coincidence_factor(m, i, comp, order):
+def _at(raw, i, value, ring):
+    """`raw` with variable `i` replaced by `value` (a SymPy symbol of the ring, or 0)."""
+    if value == 0:
+        return raw.subs({i: 0})
+    ctx = ring.ctx
+    images = [ctx.gen(k) for k in range(ctx.nvars())]
+    images[i] = ctx.gen(ring.index(value))
+    return raw.compose(*images)
+
+
+def _reduces_to_zero(raw, comp, ring):
+    return raw.is_zero() or (bool(comp) and triangular.remainder(ring._new(raw), comp).is_zero())
+
+
+def _coincidence_factor(m, i, comp):
     """If t = t0 (the new point equal to an earlier point) is a root over the tower, the cofactor."""
-    e = m.chain[i]
-    t = e.var
+    R, e = m.ring, m.chain[i]
+    it = R.index(e.var)
     name = e.why.split(" of ", 1)[1].split(" ")[0]
-    x_el, y_el = m.chain[i + 1].poly, m.chain[i + 2].poly  # define() adds the x then the y element
-    xv, yv = sympy.Symbol(f"x_{name}"), sympy.Symbol(f"y_{name}")
+    x_el, y_el = m.chain[i + 1].poly.raw, m.chain[i + 2].poly.raw  # define() adds the x then the y element
+    ix, iy = R.index(f"x_{name}"), R.index(f"y_{name}")
     for other, (px, py) in m.points.items():
         if other == name:
             break  # only points built before
-        sol = sympy.solve(x_el.subs(xv, px), t)
-        if len(sol) != 1:
+        c = coefficients_raw(_at(x_el, ix, px, R), it)
+        if len(c) != 2:  # x(t) = px has no single root t0
             continue
-        num, den = sympy.fraction(sympy.together(sol[0]))
-        same_y = sympy.numer(sympy.together(y_el.subs({yv: py, t: sol[0]})))
-        q, r = sympy.pdiv(e.poly, den * t - num, t)
-        if wu.remainder(r, comp, order) == 0 and wu.remainder(same_y, comp, order) == 0 and q.has(t):
-            return sympy.expand(q), f"{name} ≠ {other}"
+        num, den = -c[0], c[1]
+        g = num.gcd(den)
+        if not g.is_one() and not g.is_zero():
+            num, den = num / g, den / g
+        cy = coefficients_raw(_at(y_el, iy, py, R), it) + [R.ctx.from_dict({})]
+        same_y = cy[1] * num + cy[0] * den  # numerator of y(t0) − py
+        q, r = triangular.pdiv_raw(e.poly.raw, den * R.ctx.gen(it) - num, it)
+        if _reduces_to_zero(r, comp, R) and _reduces_to_zero(same_y, comp, R) and q.degrees()[it] > 0:
+            return R._new(q), f"{name} ≠ {other}"
     return None, ""
+
+
+def _remainders(concl, comps, deadline):
+    sets = [TriangularSet(comp) for comp in comps]
+    return sets, [[s.remainder(c, True, deadline) for c in concl] for s in sets]
 
 
 def prove_wu(st, deadline=None):
     """Wu's method: prem of the conclusion by each component; zero everywhere ⇒ proved."""
     deadline = deadline or Deadline(None)
     try:
+        p = wu_problem(st, deadline)
         # the whole triangular set first: prem = 0 there holds on every component, no splitting needed
-        order, comps, ndg, concl, total = wu_components(st, deadline, split=False)
-        if any(r != 0 for r in wu.prove_chain(concl, comps[0], order, deadline)):
-            order, comps, ndg, concl, total = wu_components(st, deadline)
+        comps, total, ndg = _components(p, deadline, split=False)
+        if not comps:
+            return _proof(st, "wu", "unknown", deadline, reason="every component is degenerate")
+        sets, rems = _remainders(p.conclusions, comps, deadline)
+        if p.splittable and any(r for rs in rems for r in rs):
+            comps, total, ndg = _components(p, deadline, split=True)
+            sets, rems = _remainders(p.conclusions, comps, deadline)
     except (DegenerateConstruction, NotSupported) as exc:
         return _proof(st, "wu", "unknown", deadline, reason=str(exc))
-    if not comps:
-        return _proof(st, "wu", "unknown", deadline, reason="every component is degenerate")
     trace, cert, failing = [], [], []
-    for k, comp in enumerate(comps):
-        rems = wu.prove_chain(concl, comp, order, deadline)
+    for k, (comp, rs) in enumerate(zip(comps, rems, strict=True)):
         trace.append(
-            f"component {k + 1}/{len(comps)}: {len(comp)} polynomials, prem = {[_short(r) for r in rems]}"
+            f"component {k + 1}/{len(comps)}: {len(comp)} polynomials, prem = {[_short(r) for r in rs]}"
         )
-        cert.append(f"component {k + 1}: prem(conclusion, chain) = {[_short(r, 200) for r in rems]}")
-        if any(r != 0 for r in rems):
+        cert.append(f"component {k + 1}: prem(conclusion, chain) = {[_short(r, 200) for r in rs]}")
+        if any(rs):
             failing.append(k + 1)
     # the factors of the initials are the NDG conditions; printed as they are (factoring them again is slow)
-    inits = sorted({_plain(f) for comp in comps for a in comp for f in _factors(wu.initial(a, order), order)})
+    inits = sorted({_plain(f) for s in sets for f in s.initial_factors()})
     ndg = ndg + [f"initial {i} ≠ 0" for i in inits]
     if not failing:
         return _proof(
@@ -169,16 +282,16 @@ def prove_wu(st, deadline=None):
             trace=trace,
             reason=f"prem = 0 on {len(comps)} of {total} components",
         )
-    linear = all(sympy.degree(a, wu.lead_var(a, order)) == 1 for comp in comps for a in comp)
+    linear = all(triangular.rank(a)[1] == 1 for comp in comps for a in comp)
     status = "disproved" if linear or len(failing) == len(comps) else "unknown"
     reason = f"prem ≠ 0 on component(s) {failing} of {len(comps)}"
     reason += " (irreducible: linear chain)" if linear else ""
     if status == "disproved" and not linear:
-        status, reason = _confirm_disproof(st, reason, deadline)
+        status, reason = _confirm_disproof(st, reason, deadline, p.model)
     return _proof(st, "wu", status, deadline, ndg=ndg, certificate=cert, trace=trace, reason=reason)
 
 
-def _confirm_disproof(st, reason, deadline):
+def _confirm_disproof(st, reason, deadline, model=None):
     """``disproved`` only if no choice of roots satisfies the conclusion (see :func:`holds_on_some_branch`).
 
     A component the factorisation over Q did not separate (a factor over the extension tower) can carry
@@ -187,20 +300,13 @@ def _confirm_disproof(st, reason, deadline):
     if st.is_algebraic or st.assumptions:
         return "unknown", reason + "; not confirmed (no construction to sample)"
     deadline.check()
-    branch = holds_on_some_branch(coordinate_model(st))
+    branch = holds_on_some_branch(model if model is not None else coordinate_model(st))
     if branch is None:
         return "disproved", reason + "; confirmed: false for every choice of roots at random instances"
     return (
         "unknown",
         reason + f"; but the conclusion holds for the roots {branch} (a component not separated)",
     )
-
-
-def _factors(p, order):
-    """Non-constant factors of an initial (the NDG conditions it stands for)."""
-    if p.is_number:
-        return []
-    return [f for f, _ in sympy.factor_list(p)[1] if not f.is_number]
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -211,12 +317,13 @@ def instance_kernels(m):
     """Kernels (params → variables) and (coordinates → conclusions, scales, initials) of a model."""
     values = {}
     for v in m.variables:
-        values[v] = m.explicit[v].xreplace(values)
+        values[v] = m.explicit_sympy(v).xreplace(values)
     construct = kernels.compile([values[v] for v in m.variables], m.params) if m.variables else None
     coords = list(m.params) + list(m.variables)
-    scales = [sympy.Add(*[sympy.Abs(t) for t in sympy.Add.make_args(c)]) for c in m.conclusions]
-    inits = [e.initial for e in m.chain]
-    check = kernels.compile(list(m.conclusions) + scales + inits, coords)
+    concl = m.sympy_conclusions
+    scales = [sympy.Add(*[sympy.Abs(t) for t in sympy.Add.make_args(c)]) for c in concl]
+    inits = [e.initial.to_sympy() for e in m.chain]
+    check = kernels.compile(list(concl) + scales + inits, coords)
     return construct, check
 
 
@@ -253,8 +360,9 @@ def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
     }
     with np.errstate(all="ignore"):
         for e in m.chain:
-            args = [s for s in symbols if s in e.poly.free_symbols and s != e.var]
-            coeffs = [e.poly.coeff(e.var, k) for k in range(e.degree + 1)]
+            used = set(e.poly.variables())
+            args = [s for s in symbols if str(s) in used and s != e.var]
+            coeffs = [c.to_sympy() for c in e.coefficients()]
             out = kernels.compile(coeffs, args)(*[values[s] for s in args])
             c = [
                 np.broadcast_to(np.asarray(v, dtype=complex), (size,))
@@ -266,9 +374,10 @@ def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
                 root = np.sqrt(c[1] ** 2 - 4 * c[2] * c[0])
                 sign = np.where(rows[:, quad.index(e.var)] == 0, 1.0, -1.0)
                 values[e.var] = (-c[1] + sign * root) / (2 * c[2])
-        scales = [sympy.Add(*[sympy.Abs(t) for t in sympy.Add.make_args(c)]) for c in m.conclusions]
-        args = [s for s in symbols if any(s in c.free_symbols for c in m.conclusions)]
-        out = kernels.compile(list(m.conclusions) + scales, args)(*[values[s] for s in args])
+        concl = m.sympy_conclusions
+        scales = [sympy.Add(*[sympy.Abs(t) for t in sympy.Add.make_args(c)]) for c in concl]
+        args = [s for s in symbols if any(s in c.free_symbols for c in concl)]
+        out = kernels.compile(list(concl) + scales, args)(*[values[s] for s in args])
         out = np.broadcast_to(np.asarray(out, dtype=complex), (size, 2 * len(m.conclusions)))
         k = len(m.conclusions)
         ok = np.all(np.abs(out[:, :k]) <= tol * np.abs(out[:, k:]), axis=1).reshape(len(branches), n)
