@@ -1,0 +1,173 @@
+"""Pages of the documentation generated from the code at build time (called by ``conf.py``).
+
+Everything lands in ``docs/generated/`` (git-ignored) and is rewritten on every build:
+
+* ``api/``: one page per subpackage listing every name of its ``__all__`` (autosummary then writes one
+  page per name from its numpydoc docstring);
+* ``reproduce.md``: every registered reproduction item with its kind, title and the printed values and
+  tolerances of its ``expected.toml`` (each check's fields as the file gives them);
+* ``errata.md``: the ``ERRATA.md`` of every paper folder;
+* ``corpus.md``: the shipped theorem corpus proved by every method (cached by the hash of the provers'
+  sources and the statements, so a rebuild without changes costs nothing);
+* ``notebooks/``: copies of ``notebooks/*.ipynb``, executed by MyST-NB.
+"""
+
+import dataclasses
+import hashlib
+import importlib
+import json
+import shutil
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SUBPACKAGES = ("kernels", "algebra", "polys", "vision", "proving", "rotations", "digital", "experiments",
+               "reproduce")  # fmt: skip
+
+
+def version():
+    import symnum
+
+    return getattr(symnum, "__version__", "0.1.0")
+
+
+def write_all(out):
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    api(out / "api")
+    reproduce_page(out / "reproduce.md")
+    errata_page(out / "errata.md")
+    corpus_page(out / "corpus.md")
+    notebooks(out / "notebooks")
+
+
+def _write(path, text):
+    """Write only when the text changed: Sphinx then rebuilds only what is new."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if not path.exists() or path.read_text() != text:
+        path.write_text(text)
+
+
+def public_names(subpackage):
+    module = importlib.import_module(f"symnum.{subpackage}")
+    return sorted(getattr(module, "__all__", []), key=str.lower)
+
+
+def api(out):
+    pages = []
+    for sub in SUBPACKAGES:
+        module = importlib.import_module(f"symnum.{sub}")
+        summary = (module.__doc__ or "").strip().splitlines()[0]
+        title = f"symnum.{sub}"
+        lines = [title, "=" * len(title), "", summary, "", f".. currentmodule:: symnum.{sub}", ""]
+        lines += [".. autosummary::", "   :toctree: generated", ""]
+        lines += [f"   {name}" for name in public_names(sub)]
+        _write(out / f"{sub}.rst", "\n".join(lines) + "\n")
+        pages.append(sub)
+    index = ["API reference", "=============", "",
+             "Every public name of every subpackage (its ``__all__``), from its docstring.", "",
+             ".. toctree::", "   :maxdepth: 1", ""] + [f"   {p}" for p in pages]  # fmt: skip
+    _write(out / "index.rst", "\n".join(index) + "\n")
+
+
+def _cell(value, width=80):
+    text = json.dumps(value, ensure_ascii=False) if not isinstance(value, str) else value
+    text = text.replace("|", "\\|").replace("\n", " ")
+    return text if len(text) <= width else text[: width - 1] + "…"
+
+
+def reproduce_page(path):
+    from symnum import reproduce
+
+    reproduce.discover()
+    lines = ["# Reproduction items", "",
+             "Every table and figure of the theses registered with `symnum reproduce`, with the values the "
+             "thesis prints (copied into `papers/<thesis>/expected.toml`, never computed) and how each is "
+             "compared. `symnum reproduce ID` recomputes one; `symnum reproduce --all --html DIR` writes the "
+             "report with our values beside these.", ""]  # fmt: skip
+    by_folder = {}
+    for it in reproduce.items():
+        by_folder.setdefault(it.thesis, []).append(it)
+    for folder, chosen in sorted(by_folder.items()):
+        expected = ROOT / "papers" / folder / "expected.toml"
+        values = reproduce.load_expected(expected)["items"] if expected.exists() else {}
+        lines += [f"## {folder}", ""]
+        for it in sorted(chosen, key=lambda i: i.id):
+            lines += [f"### `{it.id}`", "", f"*{it.kind}* — {it.title}", ""]
+            vals = values.get(it.name)
+            if vals is None:
+                lines += ["No printed values.", ""]
+                continue
+            if vals.source:
+                lines += [f"Source: {vals.source}", ""]
+            fields = [f.name for f in dataclasses.fields(vals.checks[0])] if vals.checks else []
+            fields = [f for f in fields if any(getattr(c, f) not in ("", None) for c in vals.checks)]
+            lines += ["| " + " | ".join(fields) + " |", "|" + "---|" * len(fields)]
+            for c in vals.checks:
+                lines.append("| " + " | ".join(_cell(getattr(c, f)) for f in fields) + " |")
+            lines.append("")
+    _write(path, "\n".join(lines) + "\n")
+
+
+def errata_page(path):
+    lines = ["# Errata", "",
+             "Where a thesis (or an outside corpus) misprints, symnum implements the corrected form and "
+             "lists it here, with the test that proves it (`papers/<folder>/ERRATA.md`).", ""]  # fmt: skip
+    for errata in sorted((ROOT / "papers").glob("*/ERRATA.md")):
+        text = errata.read_text().strip()
+        # each file's top heading becomes a section (H2) of this page, the levels below it follow
+        levels = [len(line) - len(line.lstrip("#")) for line in text.splitlines() if line.startswith("#")]
+        shift = 2 - min(levels, default=2)
+        text = "\n".join(_shift_heading(line, shift) for line in text.splitlines())
+        lines += [f"<!-- {errata.relative_to(ROOT)} -->", text, ""]
+    _write(path, "\n".join(lines) + "\n")
+
+
+def _shift_heading(line, shift):
+    if not line.startswith("#"):
+        return line
+    level = len(line) - len(line.lstrip("#"))
+    return "#" * max(2, min(level + shift, 2 + (level > 1))) + line[level:]
+
+
+def _corpus_key():
+    from symnum.proving.runner import METHODS, corpus_paths
+
+    h = hashlib.sha256()
+    for p in sorted((ROOT / "symnum" / "proving").glob("*.py")) + sorted(corpus_paths()):
+        h.update(p.read_bytes())
+    h.update(",".join(METHODS).encode())
+    return h.hexdigest()[:16]
+
+
+def corpus_page(path, timeout=10.0):
+    from symnum.proving.runner import METHODS, method_summary, run_corpus
+
+    cache = ROOT / "docs" / "_build" / ".corpus-cache" / f"{_corpus_key()}.json"
+    if cache.exists():
+        rows = json.loads(cache.read_text())
+    else:
+        rows = run_corpus(METHODS, timeout)
+        cache.parent.mkdir(parents=True, exist_ok=True)
+        cache.write_text(json.dumps(rows))
+    lines = ["# Theorem corpus: every statement, every method", "",
+             f"The statements shipped in `symnum/proving/corpus/` proved by each method with a {timeout:g} s "
+             "CPU budget (`symnum prove --corpus`), regenerated with the documentation. `expect` is the "
+             "statement's truth: a `proved` false statement would be a bug.", ""]  # fmt: skip
+    lines += ["| method | proved | disproved | unknown | timeout | median s |", "|---|---|---|---|---|---|"]
+    for m in METHODS:
+        s = method_summary(rows, m)
+        lines.append(f"| {m} | {s['proved']} | {s['disproved']} | {s['unknown']} | {s['timeout']} | "
+                     f"{s['median_seconds']:.3f} |")  # fmt: skip
+    lines += ["", "| statement | expect | " + " | ".join(METHODS) + " |", "|---|---|" + "---|" * len(METHODS)]
+    for r in rows:
+        cells = [f"{r['methods'][m]['status']} ({r['methods'][m]['seconds']:.2f} s)" for m in METHODS]
+        lines.append(f"| {r['name']} | {str(r['expect']).lower()} | " + " | ".join(cells) + " |")
+    _write(path, "\n".join(lines) + "\n")
+
+
+def notebooks(out):
+    out.mkdir(parents=True, exist_ok=True)
+    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        target = out / nb.name
+        if not target.exists() or target.read_bytes() != nb.read_bytes():
+            shutil.copyfile(nb, target)
