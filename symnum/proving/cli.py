@@ -24,6 +24,14 @@ def add_parser(sub):
     )
     p.add_argument("--json", metavar="FILE", help="with --corpus or --gclc: write the results as JSON")
     p.add_argument(
+        "--html",
+        metavar="DIR",
+        help="with --corpus or --gclc: write a self-contained HTML report (index.html, a page per proof, "
+        "each theorem's figure)",
+    )
+    p.add_argument("--figure", metavar="OUT", help="with FILE: draw the theorem's figure (.svg or .png)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument(
         "--timeout",
         type=float,
         default=DEFAULT_TIMEOUT,
@@ -39,27 +47,88 @@ def main(parser, args):
     if bool(args.file) + bool(args.corpus) + bool(args.gclc) != 1:
         print("symnum prove: give one of FILE, --corpus, --gclc DIR", file=sys.stderr)
         return 2
+    if args.html and args.file:
+        print("symnum prove: --html goes with --corpus or --gclc (use --figure with FILE)", file=sys.stderr)
+        return 2
     if args.file:
-        try:
-            st = load_statement(args.file)
-        except (OSError, StatementSyntaxError) as exc:
-            print(f"symnum prove: {exc}", file=sys.stderr)
-            return 2
-        for method in methods:
-            print(prove(st, method, timeout=args.timeout))
-        return 0
+        return _file(args, methods)
+    if args.figure:
+        print("symnum prove: --figure goes with FILE", file=sys.stderr)
+        return 2
     if args.gclc:
         return _gclc(args, methods)
-    rows = run_corpus(methods, args.timeout, load_corpus(), progress=_print_row(methods))
+    statements = load_corpus()
+    with _Progress(len(statements), args.quiet) as bar:
+        rows = run_corpus(methods, args.timeout, statements, progress=bar.wrap(_print_row(methods, bar)))
     print(summary(rows, methods))
     if args.json:
         atomic_write(args.json, json.dumps({"statements": rows}, indent=1, ensure_ascii=False))
+    if args.html:
+        from .html_report import write_corpus
+
+        print(f"report: {write_corpus(args.html, rows, statements, methods)}")
     wrong = [
         r["name"]
         for r in rows
         if not r["expect"] and any(m["status"] == "proved" for m in r["methods"].values())
     ]
     return 1 if wrong else 0
+
+
+def _file(args, methods):
+    """``symnum prove FILE``: every method's proof printed; ``--figure OUT`` draws the theorem."""
+    try:
+        st = load_statement(args.file)
+    except (OSError, StatementSyntaxError) as exc:
+        print(f"symnum prove: {exc}", file=sys.stderr)
+        return 2
+    if args.figure:
+        from .figure import draw
+        from .model import DegenerateConstruction
+
+        try:
+            draw(st, args.figure)
+        except (DegenerateConstruction, ValueError) as exc:
+            print(f"symnum prove: --figure: {exc}", file=sys.stderr)
+            return 2
+        print(f"figure: {args.figure}")
+    for method in methods:
+        print(prove(st, method, timeout=args.timeout))
+    return 0
+
+
+class _Progress:
+    """A tqdm bar on a terminal (one step per theorem, its name and the elapsed time); rows printed
+    through it so the bar stays at the bottom. Silent with ``--quiet`` or when stderr is not a terminal."""
+
+    def __init__(self, total, quiet):
+        self.bar = None
+        if not quiet and sys.stderr.isatty():
+            from tqdm.auto import tqdm
+
+            self.bar = tqdm(total=total, file=sys.stderr, unit="theorem", leave=False)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.close()
+
+    def print(self, text):
+        if self.bar is None:
+            print(text, flush=True)
+        else:
+            self.bar.write(text)
+
+    def wrap(self, show):
+        def step(row):
+            show(row)
+            if self.bar is not None:
+                self.bar.set_description_str(str(row.get("name", ""))[:40])
+                self.bar.update()
+
+        return step
 
 
 def _gclc(args, methods):
@@ -81,24 +150,30 @@ def _gclc(args, methods):
         print(f"symnum prove: --gclc {args.gclc}: no *.gcl file", file=sys.stderr)
         return 2
     print(gclc_report.header(methods))
-    report = gclc_report.run_gclc(
-        theorems,
-        methods,
-        args.timeout,
-        progress=lambda row: print(gclc_report.format_row(row, methods), flush=True),
-    )
+    with _Progress(len(theorems), args.quiet) as bar:
+        report = gclc_report.run_gclc(
+            theorems,
+            methods,
+            args.timeout,
+            progress=bar.wrap(lambda row: bar.print(gclc_report.format_row(row, methods))),
+        )
     print(gclc_report.format_summary(report, methods))
     if args.json:
         atomic_write(args.json, json.dumps(report, indent=1, ensure_ascii=False))
+    if args.html:
+        from .html_report import write_gclc
+
+        print(f"report: {write_gclc(args.html, report, theorems, methods)}")
     return 0
 
 
-def _print_row(methods):
+def _print_row(methods, out=None):
     print(f"{'statement':40s} {'expect':6s} " + " ".join(f"{m:>18s}" for m in methods))
+    write = out.print if out is not None else (lambda text: print(text, flush=True))
 
     def show(row):
         cells = [f"{row['methods'][m]['status']:>9s} {row['methods'][m]['seconds']:7.2f}s" for m in methods]
-        print(f"{row['name']:40s} {str(row['expect']).lower():6s} " + " ".join(cells), flush=True)
+        write(f"{row['name']:40s} {str(row['expect']).lower():6s} " + " ".join(cells))
 
     return show
 

@@ -121,7 +121,10 @@ def load_corpus():
 
 
 def run_corpus(methods=METHODS, timeout=DEFAULT_TIMEOUT, statements=None, progress=None):
-    """Every method on every statement: a list of ``{"name", "expect", "path", "methods": {...}}``."""
+    """Every method on every statement: a list of ``{"name", "expect", "path", "methods": {...}}``.
+
+    Each ``methods[m]`` is ``{"status", "seconds", "reason", "ndg", "certificate", "trace"}``.
+    """
     rows = []
     for st in statements if statements is not None else load_corpus():
         proofs = prove_all(st, methods, timeout)
@@ -130,15 +133,25 @@ def run_corpus(methods=METHODS, timeout=DEFAULT_TIMEOUT, statements=None, progre
                 "name": st.name,
                 "expect": st.expect,
                 "path": st.path,
-                "methods": {
-                    m: {"status": p.status, "seconds": round(p.seconds, 4), "reason": p.reason}
-                    for m, p in proofs.items()
-                },
+                "methods": {m: _cell(p) for m, p in proofs.items()},
             }
         )
         if progress:
             progress(rows[-1])
     return rows
+
+
+def _cell(proof):
+    """One method's result in a corpus row: status, CPU seconds, reason, and the proof's text (NDG
+    conditions, certificate, trace) for reports."""
+    return {
+        "status": proof.status,
+        "seconds": round(proof.seconds, 4),
+        "reason": proof.reason,
+        "ndg": list(proof.ndg),
+        "certificate": list(proof.certificate),
+        "trace": list(proof.trace),
+    }
 
 
 #: Every status a method can report for a statement.
