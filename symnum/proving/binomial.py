@@ -26,16 +26,14 @@ Examples
 """
 
 import itertools
+import random
 from dataclasses import dataclass
-from fractions import Fraction
 from math import lcm
 
-import numpy as np
+import flint
 import sympy
-from sympy.polys.domains import QQ
-from sympy.polys.matrices import DomainMatrix
 
-from .model import NotSupported, coordinate_model
+from .model import NotSupported
 from .proof import Deadline, Proof
 from .statement import Call
 
@@ -55,7 +53,7 @@ class Binomial:
     witness: tuple = ()  # for a conclusion: the bracket [XPQ] that must not vanish (GP relation)
 
     def holds(self, coords):
-        """Exact check on a configuration ``{name: (x, y)}`` (Fractions or ints)."""
+        """Exact check on a configuration ``{name: (x, y)}`` (FLINT ``fmpq``, Fractions or ints)."""
         return _monomial_value(self.left, coords) == self.sign * _monomial_value(self.right, coords)
 
     def ratio(self, symbols):
@@ -87,7 +85,7 @@ def _det3(rows):
 
 
 def _monomial_value(mono, coords):
-    out = Fraction(1)
+    out = 1
     for b in mono:
         out *= _det3([coords[p] for p in b])
     return out
@@ -152,8 +150,22 @@ def midpoint_relations(m, a, b, others):
     ]
 
 
+def _named(step, args):
+    if not all(isinstance(a, str) for a in args):
+        raise NotSupported(
+            f"the binomial method needs named points: {step.name} = {step.call.name}(…) has a nested call"
+        )
+    return tuple(args)
+
+
 def _facts(st):
     """Collinearity and midpoint facts of an incidence construction (else NotSupported)."""
+    if st.is_algebraic:
+        raise NotSupported("an algebraic statement has no construction")
+    if st.assumptions:
+        raise NotSupported("non-constructive hypotheses ('assume'): the binomial method needs constructions")
+    if not st.conclusions:
+        raise NotSupported("no conclusion to prove")
     names, col, mid = [], [], []
 
     def line_points(arg):
@@ -171,11 +183,52 @@ def _facts(st):
         elif c.name == "intersection":
             col += [(step.name, *line_points(a)) for a in c.args]
         elif c.name == "midpoint":
-            col.append((step.name, *c.args))
-            mid.append((step.name, *c.args))
+            args = _named(step, c.args)
+            col.append((step.name, *args))
+            mid.append((step.name, *args))
         else:
             raise NotSupported(f"the binomial method handles incidences and midpoints, not {c.name}")
     return names, col, mid
+
+
+def random_instance(st, seed=7):
+    """Exact coordinates (``flint.fmpq``) of the points of an incidence construction at random rational
+    free points and line parameters.
+
+    Examples
+    --------
+    >>> from symnum.proving.statement import parse_statement
+    >>> st = parse_statement("expect: true\\npoints A B\\nM = midpoint(A, B)\\nshow collinear(A, B, M)")
+    >>> p = random_instance(st)
+    >>> p["M"] == tuple((a + b) / 2 for a, b in zip(p["A"], p["B"]))
+    True
+    """
+    rnd = random.Random(seed)
+
+    def number():
+        return flint.fmpq(rnd.randint(-(10**6), 10**6), rnd.randint(1, 1000))
+
+    pts = {}
+    for step in st.steps:
+        c = step.call
+        if c.name == "free":
+            pts[step.name] = (number(), number())
+        elif c.name == "on_line":
+            (ax, ay), (bx, by) = (pts[p] for p in c.args[0].args)
+            t = number()
+            pts[step.name] = (ax + t * (bx - ax), ay + t * (by - ay))
+        elif c.name == "intersection":
+            (a, b), (e, f) = ([pts[p] for p in line.args] for line in c.args)
+            u, v = (b[0] - a[0], b[1] - a[1]), (f[0] - e[0], f[1] - e[1])
+            den = u[0] * v[1] - u[1] * v[0]
+            if den == 0:
+                raise NotSupported(f"degenerate construction: the lines of {step.name} are parallel")
+            t = ((e[0] - a[0]) * v[1] - (e[1] - a[1]) * v[0]) / den
+            pts[step.name] = (a[0] + t * u[0], a[1] + t * u[1])
+        elif c.name == "midpoint":
+            (ax, ay), (bx, by) = (pts[p] for p in c.args)
+            pts[step.name] = ((ax + bx) / 2, (ay + by) / 2)
+    return pts
 
 
 def conclusion_relations(call, others):
@@ -189,54 +242,58 @@ def conclusion_relations(call, others):
 
 
 def _nonzero(st, names):
-    """Brackets that do not vanish on a random instance (vanishing ones cannot enter a binomial)."""
-    from .methods import random_instances
-
-    m = coordinate_model(st)
-    coords, *_ = random_instances(m, n=1, seed=7)
-    symbols = [str(s) for s in list(m.params) + list(m.variables)]
-    val = dict(zip(symbols, coords[0], strict=True))
-    pts = {
-        n: np.array(
-            [
-                float(val.get(str(m.points[n][0]), m.points[n][0])),
-                float(val.get(str(m.points[n][1]), m.points[n][1])),
-                1.0,
-            ]
-        )
-        for n in names
-    }
-    scale = max(1.0, max(np.abs(v).max() for v in pts.values())) ** 2
-    return {
-        b
-        for b in itertools.combinations(names, 3)
-        if abs(np.linalg.det(np.array([pts[p] for p in b]))) > 1e-9 * scale
-    }
+    """Brackets that do not vanish at an exact random instance (vanishing ones cannot enter a binomial;
+    a bracket nonzero at one instance is nonzero in general position)."""
+    pts = random_instance(st)
+    return {b for b in itertools.combinations(names, 3) if _det3([pts[p] for p in b]) != 0}
 
 
 def solve(relations, target, index):
     """Corollary 4: rational x with Σ x_j F(h_j) = F(c), odd common denominator and matching parity."""
-    rows = [r.vector(index) for r in relations]
-    tv, tp = target.vector(index)
-    n = len(tv)
-    mat = DomainMatrix(
-        [[QQ(rows[j][0][i]) for j in range(len(rows))] + [QQ(tv[i])] for i in range(n)],
-        (n, len(rows) + 1),
-        QQ,
-    )
-    rref, pivots = mat.rref()
-    if len(rows) in pivots:
-        return None
-    x = [Fraction(0)] * len(rows)
-    dense = rref.to_Matrix()
-    for r, col in enumerate(pivots):
-        x[col] = Fraction(int(dense[r, -1].p), int(dense[r, -1].q))
-    den = lcm(*[v.denominator for v in x]) if x else 1
-    alpha = [int(v * den) for v in x]
-    parity = sum(a * p for a, (_, p) in zip(alpha, rows, strict=True)) % 2
-    if den % 2 == 0 or (den * tp) % 2 != parity:
-        return None
-    return den, alpha
+    return Span(relations, index).solve(target)
+
+
+class Span:
+    """The span over ℚ of the exponent vectors F(h_j) of binomial relations (Def. 20), reduced once.
+
+    The vectors are the columns of H (``flint.fmpq_mat``); the reduced row echelon form of ``[H | I]``
+    gives ``E`` with ``E·H = R`` (R reduced). A target t is in the span iff ``(E·t)_r = 0`` below the rank,
+    and then ``x_(pivot of row r) = (E·t)_r`` — the solution of the rref of ``[H | t]``, for every
+    conclusion without reducing again.
+    """
+
+    def __init__(self, relations, index):
+        self.rows = [r.vector(index) for r in relations]
+        self.index = index
+        n, m = len(index) - 1, len(self.rows)
+        entries = [0] * (n * (m + n))
+        for j, (vec, _) in enumerate(self.rows):
+            for i, v in enumerate(vec):
+                if v:
+                    entries[i * (m + n) + j] = v
+        for i in range(n):
+            entries[i * (m + n) + m + i] = 1
+        rref, _ = flint.fmpq_mat(n, m + n, entries).rref()  # rank n: the rows of I
+        pivots = [next(j for j in range(m + n) if rref[r, j] != 0) for r in range(n)]
+        self.pivots = [j for j in pivots if j < m]  # pivots increase: the first rows are H's
+        self.rank = len(self.pivots)
+        self.transform = flint.fmpq_mat([[rref[i, m + k] for k in range(n)] for i in range(n)])
+
+    def solve(self, target):
+        """``(den, alpha)`` with ``den·F(c) = Σ alpha_j F(h_j)`` (den odd, parities matching), or None."""
+        tv, tp = target.vector(self.index)
+        y = self.transform * flint.fmpq_mat([[v] for v in tv])
+        if any(y[r, 0] != 0 for r in range(self.rank, y.nrows())):
+            return None
+        x = [flint.fmpq(0)] * len(self.rows)
+        for r, col in enumerate(self.pivots):
+            x[col] = y[r, 0]
+        den = lcm(*[int(v.q) for v in x]) if x else 1
+        alpha = [int(v * den) for v in x]
+        parity = sum(a * p for a, (_, p) in zip(alpha, self.rows, strict=True)) % 2
+        if den % 2 == 0 or (den * tp) % 2 != parity:
+            return None
+        return den, alpha
 
 
 def prove_binomial(st, deadline=None):
@@ -257,7 +314,7 @@ def prove_binomial(st, deadline=None):
     hyps = [r for f in col for r in collinear_relations(*f, names) if usable(r)]
     hyps += [r for f in mid for r in midpoint_relations(*f, names) if usable(r)]
     trace = [f"{len(hyps)} binomial hypotheses over {len(index) - 1} brackets"]
-    certs = []
+    certs, span = [], None
     for call in st.conclusions:
         try:
             forms = [c for c in conclusion_relations(call, names) if usable(c)]
@@ -267,7 +324,8 @@ def prove_binomial(st, deadline=None):
             )
         for c in forms:
             deadline.check()
-            sol = solve(hyps, c, index)
+            span = span or Span(hyps, index)
+            sol = span.solve(c)
             if sol is not None:
                 certs.append(certificate(c, hyps, *sol))
                 break
