@@ -314,6 +314,8 @@ class TriangularSet:
     ----------
     polys : sequence of PolyElement
         The members (non-zero), all of one ring.
+    ring : PolyRing, optional
+        Their ring (needed for an empty chain, whose remainders are the polynomials themselves).
 
     Examples
     --------
@@ -324,11 +326,13 @@ class TriangularSet:
     (0, u**2, [u, x])
     """
 
-    def __init__(self, polys):
+    def __init__(self, polys, ring=None):
         self.polys = list(polys)
-        if not self.polys:
-            raise ValueError("a triangular set needs at least one polynomial")
-        self.ring = _same_ring(self.polys)
+        if not self.polys and ring is None:
+            raise ValueError("an empty triangular set needs its ring")
+        self.ring = _same_ring(self.polys) if self.polys else ring
+        if ring is not None and self.ring != ring:
+            raise RingError(f"the members are not elements of {ring!r}")
         self._divisors = None
 
     def __len__(self):
@@ -378,7 +382,7 @@ class TriangularSet:
 def remainder(f, chain, strip=False, deadline=None):
     """prem of `f` by `chain` (a :class:`TriangularSet` or a list of polynomials), see
     :meth:`TriangularSet.remainder`."""
-    chain = chain if isinstance(chain, TriangularSet) else TriangularSet(chain)
+    chain = chain if isinstance(chain, TriangularSet) else TriangularSet(chain, f.ring)
     return chain.remainder(f, strip, deadline)
 
 

@@ -767,16 +767,54 @@ def numeric_residual(theorem, k=0):
     from .model import Builder, FloatBackend
 
     st, tree = theorem.statements[k], theorem.trees[k]
-    scale = max([1.0] + [abs(v) for n, v in theorem.values.items() if n[:2] in ("x_", "y_")])
-    values = {n: v / scale if n[:2] in ("x_", "y_") else v for n, v in theorem.values.items()}
     try:
-        objects = Builder(st, FloatBackend(values, theorem.roots)).build().objects
+        objects = Builder(st, FloatBackend(_file_values(theorem), theorem.roots)).build().objects
     except DegenerateConstruction as exc:
         raise GclcError(f"no numeric instance at the file's coordinates: {exc}", theorem.path) from exc
     if tree[0] == "equal":
         lhs, rhs = evaluate(tree[1], objects.__getitem__), evaluate(tree[2], objects.__getitem__)
         return abs(lhs - rhs) / max(1.0, abs(lhs), abs(rhs))
     return abs(evaluate(tree, objects.__getitem__))
+
+
+def _file_values(theorem):
+    """The file's free coordinates (divided by the largest one: a picture of size 1) and parameters."""
+    scale = max([1.0] + [abs(v) for n, v in theorem.values.items() if n[:2] in ("x_", "y_")])
+    return {n: v / scale if n[:2] in ("x_", "y_") else v for n, v in theorem.values.items()}
+
+
+def model_instance(theorem, statement, model):
+    """The file's numeric instance in the variables of a coordinate model of `statement` (a conjecture
+    over the construction of `theorem`): ``{name: value}`` of every parameter and variable.
+
+    The construction is run on floats at the file's coordinates (as :func:`numeric_residual`); the
+    model's frame (the first free point at the origin, the second on the x-axis) is reached by the
+    similarity that maps the file's first two free points there — every predicate is invariant under
+    it, and so are the positions ``t`` on lines and circles. The chain is then solved at 50 digits
+    (:func:`~symnum.proving.methods.chain_values`), each quadratic taking the root GCLC draws.
+    """
+    from .methods import chain_values
+    from .model import Builder, FloatBackend
+
+    values = _file_values(theorem)
+    floats = FloatBackend(values, theorem.roots)
+    objects = Builder(statement, floats).build().objects
+    free = [s.name for s in statement.steps if s.call.name == "free"]
+    (ax, ay), (c, s) = (0.0, 0.0), (1.0, 0.0)
+    if statement.normalize and free:
+        ax, ay = objects[free[0]]
+        if len(free) > 1:
+            dx, dy = objects[free[1]][0] - ax, objects[free[1]][1] - ay
+            c, s = dx / math.hypot(dx, dy), dy / math.hypot(dx, dy)
+    params = {}
+    for sym in model.params:
+        name = str(sym)
+        if name[:2] in ("x_", "y_") and name[2:] in objects:
+            px, py = objects[name[2:]][0] - ax, objects[name[2:]][1] - ay
+            params[name] = c * px + s * py if name[0] == "x" else -s * px + c * py
+        else:
+            params[name] = values[name]
+    return chain_values(model, params, near=floats.t)
 
 
 def read_collection(directory):
@@ -865,5 +903,5 @@ def _is_point(step):
 
 
 __all__ = ["GclcError", "GclcTheorem", "Unsupported", "conjecture_statement", "evaluate", "gclc_paths",
-           "numeric_residual", "parse_conjecture", "ratio_number", "read_collection", "read_gclc",
-           "read_gclc_text", "statements", "swapped_conjecture"]  # fmt: skip
+           "model_instance", "numeric_residual", "parse_conjecture", "ratio_number", "read_collection",
+           "read_gclc", "read_gclc_text", "statements", "swapped_conjecture"]  # fmt: skip

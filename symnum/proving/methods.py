@@ -21,6 +21,7 @@ Examples
 import math
 from dataclasses import dataclass, field
 
+import mpmath
 import numpy as np
 import sympy
 
@@ -212,7 +213,7 @@ def _at(raw, i, value, ring):
 
 
 def _reduces_to_zero(raw, comp, ring):
-    return raw.is_zero() or (bool(comp) and triangular.remainder(ring._new(raw), comp).is_zero())
+    return triangular.remainder(ring._new(raw), comp).is_zero()
 
 
 def _coincidence_factor(m, i, comp):
@@ -240,26 +241,51 @@ def _coincidence_factor(m, i, comp):
     return None, ""
 
 
-def _remainders(concl, comps, deadline):
-    sets = [TriangularSet(comp) for comp in comps]
+@dataclass
+class WuRemainders:
+    """The final remainders of Wu's method: ``remainders[k][j]`` = prem(conclusion j, component k)."""
+
+    problem: WuProblem
+    components: list
+    sets: list
+    remainders: list
+    total: int
+    ndg: list
+
+
+def _remainders(ring, concl, comps, deadline):
+    sets = [TriangularSet(comp, ring) for comp in comps]
     return sets, [[s.remainder(c, True, deadline) for c in concl] for s in sets]
+
+
+def wu_remainders(st, deadline=None):
+    """Wu's final remainders of a statement (III §1.1.2): the conclusions by the whole triangular set,
+    then — if some remainder is not 0 and a quadratic element can split — by each component.
+
+    Each remainder has the initials' factors stripped (:meth:`TriangularSet.remainder`): exactly 0 on
+    every component for a theorem Wu proves. Returns a :class:`WuRemainders`.
+    """
+    deadline = deadline or Deadline(None)
+    p = wu_problem(st, deadline)
+    # the whole triangular set first: prem = 0 there holds on every component, no splitting needed
+    comps, total, ndg = _components(p, deadline, split=False)
+    sets, rems = _remainders(p.ring, p.conclusions, comps, deadline)
+    if p.splittable and any(r for rs in rems for r in rs):
+        comps, total, ndg = _components(p, deadline, split=True)
+        sets, rems = _remainders(p.ring, p.conclusions, comps, deadline)
+    return WuRemainders(p, comps, sets, rems, total, ndg)
 
 
 def prove_wu(st, deadline=None):
     """Wu's method: prem of the conclusion by each component; zero everywhere ⇒ proved."""
     deadline = deadline or Deadline(None)
     try:
-        p = wu_problem(st, deadline)
-        # the whole triangular set first: prem = 0 there holds on every component, no splitting needed
-        comps, total, ndg = _components(p, deadline, split=False)
-        if not comps:
-            return _proof(st, "wu", "unknown", deadline, reason="every component is degenerate")
-        sets, rems = _remainders(p.conclusions, comps, deadline)
-        if p.splittable and any(r for rs in rems for r in rs):
-            comps, total, ndg = _components(p, deadline, split=True)
-            sets, rems = _remainders(p.conclusions, comps, deadline)
+        w = wu_remainders(st, deadline)
     except (DegenerateConstruction, NotSupported) as exc:
         return _proof(st, "wu", "unknown", deadline, reason=str(exc))
+    p, comps, sets, rems, total, ndg = w.problem, w.components, w.sets, w.remainders, w.total, w.ndg
+    if not comps:
+        return _proof(st, "wu", "unknown", deadline, reason="every component is degenerate")
     trace, cert, failing = [], [], []
     for k, (comp, rs) in enumerate(zip(comps, rems, strict=True)):
         trace.append(
@@ -385,6 +411,59 @@ def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
     if not len(good):
         return None
     return {str(v): "+-"[int(branches[good[0]][i])] for i, v in enumerate(quad)}
+
+
+def evaluate(p, values, dps=50):
+    """``(value, size)`` of an engine polynomial at ``values`` (``{name: mpmath number}``) with `dps`
+    digits: its value and the sum of the absolute values of its terms (what a "zero" is measured
+    against)."""
+    names = p.ring.names + p.ring.param_names
+    with mpmath.workdps(dps):
+        value = size = mpmath.mpf(0)
+        for mono, c in p.raw.terms():
+            t = mpmath.mpf(int(c.p)) / int(c.q) if hasattr(c, "q") else mpmath.mpf(int(c))
+            for name, e in zip(names, mono, strict=True):
+                if e:
+                    t *= values[name] ** int(e)
+            value += t
+            size += abs(t)
+    return value, size
+
+
+def chain_values(m, params, roots=None, dps=50, near=None):
+    """Every variable of a model at an instance of its parameters: the chain solved in construction
+    order with `dps` digits (mpmath; complex when a square root is).
+
+    `params` maps the parameter names to numbers; `roots` ``{t_X: 0 or 1}`` picks the root of each
+    quadratic element (0: the ``+`` square root of the explicit formulas, the default; 1: the other
+    one); `near` ``{t_X: number}`` picks the root nearest a value instead (a float instance's).
+    Returns ``{name: value}`` for the parameters and the variables.
+
+    Examples
+    --------
+    >>> from symnum.proving.statement import parse_statement
+    >>> st = parse_statement("expect: true\\npoints A B\\nM = midpoint(A, B)\\nshow collinear(A, B, M)")
+    >>> m = coordinate_model(st)
+    >>> v = chain_values(m, {"x_B": 3})
+    >>> float(v["x_M"]), float(v["y_M"])
+    (1.5, 0.0)
+    """
+    roots = roots or {}
+    with mpmath.workdps(dps):
+        values = {str(k): mpmath.mpmathify(v) for k, v in params.items()}
+        for e in m.chain:
+            c = [evaluate(q, values, dps)[0] for q in e.coefficients()]
+            if len(c) == 2:
+                values[str(e.var)] = -c[0] / c[1]
+                continue
+            root = mpmath.sqrt(c[1] ** 2 - 4 * c[2] * c[0])
+            both = [(-c[1] + r) / (2 * c[2]) for r in (root, -root)]
+            t = str(e.var)
+            if near is not None and t in near:
+                values[t] = min(both, key=lambda r: abs(r - near[t]))
+            else:
+                values[t] = both[roots.get(t, 0)]
+    return values
 
 
 def random_instances(m, n=NUMERIC_INSTANCES, seed=0, noise=0.0, real_only=False):

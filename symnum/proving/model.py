@@ -362,6 +362,7 @@ class FloatBackend(_Vectors):
     def __init__(self, values, roots=None):
         self.values, self.roots = values, roots or {}
         self.model = CoordinateModel()
+        self.t = {}  # the root t_X taken by each quadratic construction
 
     def constant(self, c):
         return float(c)
@@ -386,7 +387,8 @@ class FloatBackend(_Vectors):
         if disc < -1e-12 * max(b * b, abs(4 * a * c), 1e-300):
             raise DegenerateConstruction(f"{name}: no real point (discriminant {disc:.3g} < 0)")
         root = math.sqrt(max(disc, 0.0)) * (1 if self.roots.get(f"t_{name}", 0) == 0 else -1)
-        return self.define(name, self.add(base, self.scale(direction, (-b + root) / (2 * a))), ndg)
+        self.t[f"t_{name}"] = t = (-b + root) / (2 * a)
+        return self.define(name, self.add(base, self.scale(direction, t)), ndg)
 
 
 class _Names(_Vectors):

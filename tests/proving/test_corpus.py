@@ -1,8 +1,13 @@
 """The corpus: every true theorem proved by one method, no false statement ever proved."""
 
+import itertools
+
+import numpy as np
 import pytest
 
-from symnum.proving import METHODS, prove
+from symnum.polys.triangular import TriangularSet
+from symnum.proving import METHODS, coordinate_model, prove
+from symnum.proving.methods import chain_values, evaluate, wu_remainders
 from symnum.proving.runner import load_corpus
 
 CORPUS = load_corpus()
@@ -35,6 +40,66 @@ def test_wu_and_groebner_agree_on_small_theorems():
     names = {"orthocentre", "euler-line", "midline", "circumcentre", "nine-point-wrong", "isosceles-wrong"}
     for st in (s for s in CORPUS if s.name in names):
         assert prove(st, "wu").status == prove(st, "groebner").status
+
+
+#: a cheap subset for the default run of the remainder checks (all statements under --runslow)
+QUICK_TRUE = (
+    "midline",
+    "orthocentre",
+    "butterfly",
+    "parallelogram-coordinates",
+    "two-squares",
+    "simson-line",
+)
+QUICK_FALSE = ("pythagoras-wrong", "thales-wrong", "simson-off-circle", "isosceles-wrong")
+CONSTRUCTIVE_FALSE = [s for s in FALSE if not s.is_algebraic]
+
+
+def _zero_remainders(st):
+    """Issue 14: Wu's final remainder is exactly 0 for a true statement (on every component it uses)."""
+    w = wu_remainders(st)
+    assert w.remainders and all(r.is_zero() for rs in w.remainders for r in rs), st.name
+
+
+def _nonzero_at_an_instance(st, seed=3):
+    """A false constructive statement: at a random instance (every choice of roots of the quadratic
+    elements), each conclusion's remainder by the triangular set vanishes exactly where the conclusion
+    does (50 digits), and on some choice a conclusion fails: there its remainder is a non-zero
+    polynomial that does not vanish."""
+    m = coordinate_model(st)
+    rng = np.random.default_rng(seed)
+    params = {str(p): float(v) for p, v in zip(m.params, rng.standard_normal(len(m.params)), strict=True)}
+    chain = TriangularSet([e.poly for e in m.chain], m.ring)
+    rems = [chain.remainder(c, strip=True) for c in m.conclusions]
+    quadratic = [str(e.var) for e in m.chain if e.degree == 2]
+    failing = 0
+    for choice in itertools.product((0, 1), repeat=len(quadratic)):
+        at = chain_values(m, params, dict(zip(quadratic, choice, strict=True)))
+        for c, r in zip(m.conclusions, rems, strict=True):
+            (cv, cs), (rv, rs) = evaluate(c, at), evaluate(r, at)
+            fails = abs(cv) > 1e-30 * cs
+            assert fails == (abs(rv) > 1e-30 * max(rs, 1)), (st.name, choice, str(c))
+            failing += fails
+    assert failing, st.name
+
+
+@pytest.mark.parametrize("name", QUICK_TRUE)
+def test_wu_remainder_is_zero_for_true_statements(name):
+    _zero_remainders(next(s for s in TRUE if s.name == name))
+
+
+@pytest.mark.parametrize("name", QUICK_FALSE)
+def test_wu_remainder_does_not_vanish_at_an_instance_of_false_statements(name):
+    _nonzero_at_an_instance(next(s for s in CONSTRUCTIVE_FALSE if s.name == name))
+
+
+@pytest.mark.slow
+def test_wu_remainders_whole_corpus():
+    for st in TRUE:
+        _zero_remainders(st)
+    for st in CONSTRUCTIVE_FALSE:
+        _nonzero_at_an_instance(st)
+    assert len(TRUE) + len(CONSTRUCTIVE_FALSE) == len(CORPUS) - 1  # one algebraic false statement
 
 
 @pytest.mark.slow

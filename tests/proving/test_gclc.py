@@ -6,11 +6,13 @@ from pathlib import Path
 
 import pytest
 
-from symnum.proving import parse_statement, prove
+from symnum.polys.triangular import TriangularSet
+from symnum.proving import coordinate_model, parse_statement, prove
 from symnum.proving.corpora import corpus_path
 from symnum.proving.gclc import (
     GclcError,
     conjecture_statement,
+    model_instance,
     numeric_residual,
     parse_conjecture,
     ratio_number,
@@ -19,6 +21,7 @@ from symnum.proving.gclc import (
     swapped_conjecture,
 )
 from symnum.proving.gclc_report import FILE_TOL, run_gclc
+from symnum.proving.methods import evaluate, wu_remainders
 
 PROVER = corpus_path("gclc:samples_prover")
 COLLECTION = corpus_path("gclc:GoranPredovicCollection")
@@ -212,6 +215,50 @@ def test_swapped_points_conjecture_is_never_proved_quick(by_stem):
 def test_swapped_points_conjecture_is_never_proved_whole_collection(theorems):
     wrong, checked = _swapped_never_proved(theorems, ("wu", "groebner", "area", "binomial"), 10)
     assert checked == 113 and not wrong, wrong
+
+
+def _wu_remainder_claims(theorem, k):
+    """Issue 14's check on conjecture `k`: Wu's final remainders are exactly 0; for the swapped-points
+    false variant each conclusion's remainder by the triangular set is a non-zero polynomial exactly
+    where the conclusion fails at the file's instance (50 digits), and it does not vanish there."""
+    w = wu_remainders(theorem.statements[k])
+    assert all(r.is_zero() for rs in w.remainders for r in rs), (theorem.path, k)
+    _, st, _ = swapped_conjecture(theorem, k)
+    m = coordinate_model(st)
+    at = model_instance(theorem, st, m)
+    assert all(abs(v) <= 1e-40 * s for v, s in (evaluate(e.poly, at) for e in m.chain))  # on the chain
+    chain = TriangularSet([e.poly for e in m.chain], m.ring)
+    false = 0
+    for c in m.conclusions:
+        r = chain.remainder(c, strip=True)
+        value, size = evaluate(c, at)
+        if abs(value) > 1e-30 * size:  # the conclusion fails here: prem ≠ 0, and ≠ 0 here too
+            rv, rs = evaluate(r, at)
+            assert not r.is_zero() and abs(rv) > 1e-30 * rs, (theorem.path, k, str(c))
+            false += 1
+        else:  # I^a·c = Σ q_i A_i + r (initials' factors stripped): r vanishes where c does
+            rv, rs = evaluate(r, at)
+            assert abs(rv) <= 1e-30 * max(rs, 1), (theorem.path, k, str(c))
+    assert false, (theorem.path, k, "the swapped conjecture holds at the file's instance")
+
+
+@pytest.mark.parametrize("stem", QUICK)
+def test_wu_remainders_zero_for_theorems_nonzero_at_the_instance_for_false_variants(by_stem, stem):
+    th = by_stem[stem]
+    for k in range(len(th.statements)):
+        _wu_remainder_claims(th, k)
+
+
+@pytest.mark.slow
+def test_wu_remainders_zero_for_theorems_nonzero_at_the_instance_for_false_variants_all(theorems):
+    checked = 0
+    for th in theorems:
+        for k in range(len(th.statements)):
+            if (Path(th.path).stem, k) in FALSE_AS_WRITTEN:
+                continue  # false as written: Wu's remainder is not 0 (test above)
+            _wu_remainder_claims(th, k)
+            checked += 1
+    assert checked == 112
 
 
 def test_gclc_report_rows_and_reasons(by_stem):
