@@ -30,8 +30,9 @@ import sympy
 
 from symnum.algebra.brackets import BracketPolynomial
 from symnum.algebra.straighten import straighten
+from symnum.polys import triangular
 
-from .wu import remainder
+from .wu import to_ring
 
 
 def substitute(p, rules):
@@ -100,15 +101,24 @@ def bracket_reducer(rules):
 
 
 def coordinate_reducer(coordinates, chain, order):
-    """Reduction in coordinates: brackets expanded at ``coordinates``, then prem by ``chain`` (Wu)."""
+    """Reduction in coordinates: brackets expanded at ``coordinates``, then prem by ``chain`` (Wu).
 
-    iota = sympy.Dummy("i")  # the imaginary unit as a parameter: the ring of wu.remainder is over QQ
+    The reduction runs on the exact engine: the imaginary unit of the circular points becomes a variable
+    ``i`` reduced modulo ``i² + 1``, the bracket polynomial's coefficients (u) and ``i`` are the lowest
+    variables, below `order`; the remainder comes back as a SymPy expression.
+    """
+    iota = sympy.Dummy("i")  # the imaginary unit as a variable: the engine's rings are over ℤ and ℚ
+    chain = [sympy.sympify(a, strict=True).xreplace({sympy.I: iota}) for a in chain]  # safe: SymPy only
 
     def reduce(p):
-        e = sympy.expand(p.to_sympy(coordinates)).subs(sympy.I, iota)
-        extra = sorted(e.free_symbols - set(order), key=str)  # u and i: parameters, lowest in the order
-        r = remainder(e, [sympy.expand(a).subs(sympy.I, iota) for a in chain], extra + list(order))
-        return sympy.expand(r.subs(iota, sympy.I))
+        e = p.to_sympy(coordinates).xreplace({sympy.I: iota})
+        extra = sorted((e.free_symbols | {iota}) - set(order), key=str)  # u and i: lowest in the order
+        R, polys = to_ring(extra + list(order), [e, iota**2 + 1, *chain])
+        k = R.index(iota)
+        f, *members = (R._new(triangular.prem_raw(q.raw, polys[1].raw, k)) for q in polys[:1] + polys[2:])
+        r = triangular.remainder(f, [a for a in members if not a.is_zero()])
+        r = R._new(triangular.prem_raw(r.raw, polys[1].raw, k))  # i² = −1 in the remainder too
+        return sympy.expand(r.to_sympy().xreplace({iota: sympy.I}))
 
     return reduce
 

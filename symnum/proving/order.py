@@ -34,6 +34,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy
 
+from symnum.polys.fraction import FracField
+from symnum.polys.ring import PolyRing
+
 KINDS = {"point": (1, 4), "line": (2, 6), "plane": (3, 4)}  # dimension, size of the linear coordinates
 RELATIONS = ("on", "parallel", "perpendicular")
 
@@ -459,8 +462,7 @@ def reducing_set(result):
     values = {}
     for n, x in result.instance.items():
         values.update(zip(charts[n], _chart_values(d.objects[n], x), strict=True))
-    # Float leaves substituted with xreplace: 40x faster than .subs on the Arcades' 131 polynomials.
-    values = {s: sympy.Float(float(v)) for s, v in values.items()}
+    values = {str(s): float(v) for s, v in values.items()}  # the instance, for the numerical Jacobian
     out, done = [], set()
     for name in result.order:
         kind, x = d.objects[name], charts[name]
@@ -485,20 +487,78 @@ def _chart_values(kind, x):
 
 
 def _solve_object(name, x, polys, values):
-    """Pick independent constraints and pivot coordinates by the numerical Jacobian; solve linearly."""
-    chosen, rows = [], []
-    for p in polys:
-        row = [float(sympy.diff(p, s).xreplace(values)) for s in x]
+    """Pick independent constraints and pivot coordinates by the numerical Jacobian; solve linearly.
+
+    The constraints are linear in the object's coordinates `x` (Condition 1): on the exact engine, the
+    Jacobian rows are their coefficients evaluated at the built instance, and the pivots are solved by
+    Cramer's rule (fraction-free determinants, one gcd-simplified quotient per pivot).
+    """
+    others = sorted(set().union(*(p.free_symbols for p in polys)) - set(x), key=str) if polys else []
+    R = PolyRing(list(x) + others, "QQ")
+    engine = R.from_sympy_list(polys)
+    if any(p.degree(s) > 1 for p in engine for s in x):
+        raise ValueError(f"{name}: a constraint is not linear in the coordinates of {name}")
+    chosen, rows, originals = [], [], []
+    for p, original in zip(engine, polys, strict=True):
+        row = [_float_at(p.coefficient(s, 1), values) for s in x]
         if np.linalg.matrix_rank(np.array(rows + [row]), tol=1e-8) > len(rows):
             chosen.append(p)
             rows.append(row)
+            originals.append(original)
     pivots = []
     if rows:
         _, _, perm = _pivoting(np.array(rows))
         pivots = [x[i] for i in perm[: len(rows)]]
-    solution = sympy.solve(chosen, pivots, dict=True) if pivots else [{}]
-    rules = {s: sympy.cancel(e) for s, e in (solution[0] if solution else {}).items()}
-    return {"name": name, "polynomials": chosen, "rules": rules, "free": [s for s in x if s not in pivots]}
+    rules = _cramer(R, chosen, pivots)
+    return {"name": name, "polynomials": originals, "rules": rules, "free": [s for s in x if s not in pivots]}
+
+
+def _float_at(p, at):
+    """Float value of an engine polynomial at ``{name: float}``."""
+    names = p.ring.names
+    total = 0.0
+    for mono, c in p.raw.terms():
+        t = float(c)
+        for n, e in zip(names, mono, strict=True):
+            if e:
+                t *= at[n] ** int(e)
+        total += t
+    return total
+
+
+def _cramer(R, equations, pivots):
+    """``{pivot: SymPy rational function}`` solving the linear equations (engine elements) for `pivots`."""
+    if not pivots:
+        return {}
+    A = [[p.coefficient(v, 1) for v in pivots] for p in equations]
+    b = [-p.compose({v: R.zero for v in pivots}) for p in equations]
+    det = _bareiss(A)
+    if det.is_zero():
+        return {}
+    field = FracField(R)
+    rules = {}
+    for j, v in enumerate(pivots):
+        Aj = [row[:j] + [bi] + row[j + 1 :] for row, bi in zip(A, b, strict=True)]
+        rules[v] = field.new(_bareiss(Aj), det).to_sympy()
+    return rules
+
+
+def _bareiss(M):
+    """Determinant of a square matrix of polynomials by fraction-free elimination (exact divisions)."""
+    M = [list(row) for row in M]
+    n, sign, prev = len(M), 1, None
+    for k in range(n - 1):
+        if M[k][k].is_zero():
+            swap = next((i for i in range(k + 1, n) if not M[i][k].is_zero()), None)
+            if swap is None:
+                return M[k][k]
+            M[k], M[swap], sign = M[swap], M[k], -sign
+        for i in range(k + 1, n):
+            for j in range(k + 1, n):
+                num = M[i][j] * M[k][k] - M[i][k] * M[k][j]
+                M[i][j] = num if prev is None else num.exquo(prev)
+        prev = M[k][k]
+    return M[n - 1][n - 1] * sign
 
 
 def _pivoting(A):
