@@ -4,9 +4,10 @@ import itertools
 
 import numpy as np
 import pytest
+import sympy
 
-from symnum.polys.triangular import TriangularSet
-from symnum.proving import METHODS, coordinate_model, prove
+from symnum.polys.triangular import TriangularSet, rank
+from symnum.proving import METHODS, coordinate_model, parse_statement, prove, wu_components
 from symnum.proving.methods import chain_values, evaluate, wu_remainders
 from symnum.proving.runner import load_corpus
 
@@ -40,6 +41,31 @@ def test_wu_and_groebner_agree_on_small_theorems():
     names = {"orthocentre", "euler-line", "midline", "circumcentre", "nine-point-wrong", "isosceles-wrong"}
     for st in (s for s in CORPUS if s.name in names):
         assert prove(st, "wu").status == prove(st, "groebner").status
+
+
+def test_wu_drops_the_component_where_the_new_point_is_an_earlier_one():
+    """Lemma 27 / Definition 21: X on line QA and on the circle through A can be A itself (a root over
+    the tower: A is a quadratic point too); that component is degenerate and dropped, the cofactor kept."""
+    st = parse_statement(
+        "expect: true\npoints O B P Q\nA = intersection(line(O, P), circle(O, B))\n"
+        "X = intersection(line(Q, A), circle(O, B))\nshow collinear(Q, A, X)\n"
+    )
+    order, comps, ndg, concl, total = wu_components(st)
+    assert (len(comps), total) == (1, 2) and "X ≠ A (degenerate component dropped)" in ndg
+    t_x = comps[0][-3]
+    assert rank(t_x) == (order.index(sympy.Symbol("t_X")) + 1, 1)  # the cofactor of t_X − t_A: linear
+    assert prove(st, "wu").status == "proved"
+
+
+def test_wu_splits_a_reducible_quadratic_into_components():
+    """X on line AP and on a circle through A: the quadratic is t·(a t + b) over ℚ(u) (Lemma 27)."""
+    st = parse_statement(
+        "expect: true\npoints O A P\nX = intersection(line(A, P), circle(O, A))\nshow collinear(A, P, X)\n"
+    )
+    order, comps, _, _, total = wu_components(st)
+    t_x = sympy.Symbol("t_X")
+    assert total == 2 and sorted(str(c[0]) for c in comps)[0] == "t_X"
+    assert all(rank(c[0]) == (order.index(t_x) + 1, 1) for c in comps)
 
 
 #: a cheap subset for the default run of the remainder checks (all statements under --runslow)
