@@ -172,7 +172,7 @@ def _butterfly_second():
 
 def test_23_butterfly_equal_lengths_by_a_certified_combination():
     # |FE|² − |GE|² = (F − G)·(F + G − 2E): with I^a·m_i ∈ ⟨chain⟩ for both midpoint conclusions m_i,
-    # I^max(a)·(|FE|² − |GE|²) ∈ ⟨chain⟩ — the same certificate as prem = 0, in ≈2 s instead of ≈35 s
+    # I^max(a)·(|FE|² − |GE|²) ∈ ⟨chain⟩ — the same certificate as prem = 0 (test below)
     chain, order, E, F, G = _butterfly_second()
     m = [F[0] + G[0] - 2 * E[0], F[1] + G[1] - 2 * E[1]]
     assert all(remainder(mi, chain, order, strip=True) == 0 for mi in m)
@@ -180,8 +180,7 @@ def test_23_butterfly_equal_lengths_by_a_certified_combination():
     assert sympy.expand(identity) == 0
 
 
-@pytest.mark.slow
-def test_23_butterfly_equal_lengths_prem_directly():  # ≈ 35 s with strip=True (spec: ≈ 140 s in sympy)
+def test_23_butterfly_equal_lengths_prem_directly():  # spec: ≈ 140 s in sympy; < 1 s on the exact engine
     chain, order, E, F, G = _butterfly_second()
     assert remainder(_d2(F, E) - _d2(G, E), chain, order, strip=True) == 0
 
