@@ -21,7 +21,7 @@ from ._validate import as_matrices, as_rotations, check_reconstruction, orthogon
 
 EPS = np.finfo(float).eps
 GROUP_ATOL = 1e-5  # degrees
-REFINE_GAP = 0.1  # singular values of Y − I, see _merge_close
+REFINE_GAP = 0.1  # singular values of Y − I, see _ga
 
 
 def lqi(angles, beta=15.0, atol=1e-11):
@@ -89,7 +89,11 @@ def plane_rotation(u, v, angle):
 
 @dataclass
 class Decomposition:
-    """Planes and angles of a batch of rotations (Richard 2011 Prop. 2, Theorem 6).
+    """Planes and angles of a batch of rotations (Richard 2011 Prop. 2, Theorem 6), with their accuracy.
+
+    Every result carries its own accuracy (the validity convention of symnum's batched results): ``error``
+    is the reconstruction error of each matrix, ``mask`` is True where that error is within
+    ``tolerance`` and ``reason`` says, for the others, by how much it is not.
 
     Attributes
     ----------
@@ -106,7 +110,19 @@ class Decomposition:
         Number of rotation planes found (the rest are padding with angle 0).
     method : str
     fallbacks : int
-        Batched-Schur results redone with LAPACK's real Schur because the fast path failed its check.
+        Schur: results redone with LAPACK's real Schur because the fast path failed its check. GA with
+        the adaptive grouping: matrices whose blocks were redone by a Schur step (see :func:`decompose`).
+    error : ndarray, shape ``batch``
+        Reconstruction error ``‖M − Π R_{P_i}(θ_i)‖_F`` (Richard 2011 ch. 3 criterion 1).
+    mask : ndarray of bool, shape ``batch``
+        ``error ≤ tolerance``: the planes and angles reproduce the input as well as its noise allows.
+    tolerance : ndarray, shape ``batch``
+        ``NOISE_FACTOR · distance + ROUNDING · n``: what the input's own distance from SO(n) and the
+        floating-point rounding explain.
+    reason : ndarray of str, shape ``batch``
+        ``""`` where ``mask`` is True, else the error, the tolerance and what to try.
+    beta : ndarray, shape ``batch``
+        The LQI margin used, in degrees (the given ``β``, or the data-driven one; 0 for Schur).
     """
 
     angles: np.ndarray
@@ -117,12 +133,20 @@ class Decomposition:
     method: str
     fallbacks: int = 0
     extra: dict = field(default_factory=dict)
+    _error: np.ndarray | None = None
+    mask: np.ndarray | None = None
+    reason: np.ndarray | None = None
+    beta: np.ndarray | None = None
 
     @property
     def distance(self):
         if self._distance is None:
             self._distance = orthogonality_distance(self.matrix)
         return self._distance
+
+    @property
+    def tolerance(self):
+        return tolerance(self.distance, self.matrix.shape[-1])
 
     @property
     def degrees(self):
@@ -144,7 +168,9 @@ class Decomposition:
     @property
     def error(self):
         """Reconstruction error ``‖R − Π R_{P_i}(θ_i)‖_F`` per matrix (Richard 2011 §3 criterion 1)."""
-        return np.linalg.norm(self.matrix - self.reconstruct(), axis=(-2, -1))
+        if self._error is None:
+            self._error = np.linalg.norm(self.matrix - self.reconstruct(), axis=(-2, -1))
+        return self._error
 
     def commutator_error(self):
         """``max_{i<j} ‖R_i R_j − R_j R_i‖_F`` per matrix (0 when the planes are completely orthogonal)."""
@@ -191,7 +217,7 @@ def bivector_coefficients(planes):
 def decompose(
     matrix,
     method="ga",
-    beta=15.0,
+    beta=None,
     precision=None,
     *,
     engine="batched",
@@ -210,9 +236,20 @@ def decompose(
     method : {"ga", "schur"}
         ``"ga"``: Richard 2011 Alg. 3 (SVD of ``Y − I``, rank with ``tol(p)``, LQI by ``β`` (Alg. 1), planes
         by Alg. 2, angles by contraction). ``"schur"``: Alg. 4 (real Schur form).
-    beta : float
-        LQI margin in degrees (GA only). ``β > 0`` groups unequal angles and so has an ``O(δ)`` bias for
-        angles differing by ``δ ≤ β`` (spec §5); use ``beta=0`` on exact data.
+    beta : float, optional
+        LQI margin in degrees (GA only): angles whose SVD estimates differ by at most ``β`` are grouped
+        into one quasi-isogonal subspace, whose planes Alg. 2 builds as ``x̄ ∧ R x̄``. What it trades:
+        the SVD cannot separate the planes of angles closer than the noise (its singular vectors mix
+        them), so grouping them is robust; but the literal Alg. 2 leaves an ``O(δ)`` error for grouped
+        angles ``δ`` apart (spec §5), so a large ``β`` is wrong on accurate data — the thesis's
+        ``β = 15°`` fails on two thirds of exact 8-D rotations with angles uniform in (−π, π).
+        **Default (None): the margin follows the data** (:func:`noise_beta`): the width of the angle
+        interval that the input's own distance from SO(n) and the rounding of the SVD leave uncertain;
+        the refined Alg. 2 (``refine``) splits each group exactly, and every matrix whose reconstruction
+        error exceeds its ``tolerance`` has its blocks redone by a Schur step on the block's subspace
+        (Alg. 4 restricted to it; the whole matrix if a block is not invariant). An explicit ``beta``
+        runs the thesis's algorithm as it is, with no redo (the experiments of Figs 3.1–3.4 pass it); its
+        results still carry ``mask`` and ``reason``.
     precision : int, optional
         Noise decimal ``p`` (GA): ``tol = n · s_1 · 10^-p``; default ``n · s_1 · eps`` (Matlab ``orth``).
     engine : {"batched", "scipy"}
@@ -233,18 +270,19 @@ def decompose(
     max_distance : float
         Accepted ``‖MᵀM − I‖_F / 2``; ``numpy.inf`` for very noisy data (see :func:`as_rotations`).
     refine : bool, optional
-        GA only; default ``beta == 0 and precision is None`` (exact data). A refinement of ours, not
-        in the thesis: components whose singular pairs are closer than ``0.1`` are merged (the SVD
-        mixes them by ``≈ 30ε/gap``), and Alg. 2 takes each ``x̄`` as an eigenvector of the symmetric
-        part of ``R`` on the quasi-isogonal subspace instead of a projected basis vector
+        GA only; default True with the data-driven ``β``, else ``beta == 0 and precision is None``. A
+        refinement of ours, not in the thesis: components whose singular pairs are closer than ``0.1``
+        are merged (the SVD mixes them by ``≈ 30ε/gap``), and Alg. 2 takes each ``x̄`` as an eigenvector
+        of the symmetric part of ``R`` on the quasi-isogonal subspace instead of a projected basis vector
         (:func:`_alg2_ritz`), so that ``x̄ ∧ ȳ`` is invariant (Lemma 1's criterion) even for angles
-        ``10⁻¹²`` apart. Off by
-        default for ``β > 0`` or a noise decimal ``p``: the thesis's experiments (Figs 3.1–3.4) study
-        the literal Alg. 2, whose ``O(δ)`` bias for grouped unequal angles makes the β trade-off.
+        ``10⁻¹²`` apart. Off by default for an explicit ``β > 0`` or a noise decimal ``p``: the thesis's
+        experiments (Figs 3.1–3.4) study the literal Alg. 2, whose ``O(δ)`` bias for grouped unequal
+        angles makes the β trade-off.
 
     Returns
     -------
     Decomposition
+        With ``error``, ``mask`` (True where ``error ≤ tolerance``), ``tolerance`` and ``reason``.
 
     Examples
     --------
@@ -256,12 +294,28 @@ def decompose(
     >>> d = decompose(R, "schur")
     >>> np.abs(d.degrees).round(6)
     array([60., 34., 33.])
-    >>> bool(d.error < 1e-13)
-    True
-    >>> d = decompose(R, "ga", beta=0)
-    >>> np.abs(d.degrees).round(6), bool(d.error < 1e-13)
-    (array([60., 34., 33.]), True)
+    >>> bool(d.error < 1e-13), bool(d.mask)
+    (True, True)
+    >>> d = decompose(R)  # GA, β from the data
+    >>> np.abs(d.degrees).round(6), bool(d.error < 1e-13), bool(d.mask)
+    (array([60., 34., 33.]), True, True)
+
+    The same angles in planes of a random basis: the thesis's β = 15° groups 33° and 34°, and the
+    literal Alg. 2 then misses by O(1°). The result says so.
+
+    >>> from symnum.rotations import haar_rotations, rotations_from_angles
+    >>> R = rotations_from_angles(np.radians([60, 34, 33]), haar_rotations(6, 1, np.random.default_rng(0))[0])
+    >>> d = decompose(R, beta=15)
+    >>> bool(d.mask), float(d.error.round(3))
+    (False, 0.023)
+    >>> print(d.reason)  # doctest: +ELLIPSIS
+    reconstruction error 0.023 > tolerance 2.4e-13 (10 x distance ... try beta=None
+    >>> d = decompose(R)
+    >>> bool(d.mask), bool(d.error < 1e-13), np.abs(d.degrees).round(6)
+    (True, True, array([60., 34., 33.]))
     """
+    if method not in ("ga", "schur"):
+        raise ValueError(f"decompose: method must be 'ga' or 'schur', got {method!r}")
     if method == "schur" and engine == "batched":
         # the reconstruction check certifies most rows: no MᵀM, no determinant (see check_reconstruction)
         m, distance = as_matrices(matrix), None
@@ -269,32 +323,140 @@ def decompose(
         m, distance = as_rotations(matrix, max_distance)
     batch, n = m.shape[:-2], m.shape[-1]
     flat = m.reshape(-1, n, n)
-    fallbacks = 0
+    flat_distance = None if distance is None else np.reshape(distance, -1)
+    fallbacks, err, used_beta = 0, None, np.zeros(flat.shape[0])
     if method == "ga":
-        refine = (beta == 0 and precision is None) if refine is None else bool(refine)
-        angles, planes, count = _ga(flat, beta, precision, pair_rule, refine)
-    elif method == "schur":
-        if engine == "batched":
-            angles, planes, count, fallbacks, err = _schur_chunks(flat, angle_rule)
-            check_reconstruction(m, err.reshape(batch), max_distance)
-        elif engine == "scipy":
-            angles, planes, count = _schur_scipy(flat, angle_rule)
-        else:
-            raise ValueError(f"decompose: engine must be 'batched' or 'scipy', got {engine!r}")
+        adaptive = beta is None
+        if refine is None:
+            refine = adaptive or (beta == 0 and precision is None)
+        angles, planes, count, used_beta, blocks = _ga(
+            flat, beta, precision, pair_rule, bool(refine), flat_distance
+        )
+        err = plane_error(flat, angles, planes)
+        if adaptive:
+            angles, planes, err, fallbacks = _ga_redo(flat, angles, planes, err, flat_distance, blocks)
+    elif engine == "batched":
+        angles, planes, count, fallbacks, err = _schur_chunks(flat, angle_rule)
+        check_reconstruction(m, err.reshape(batch), max_distance)
+        lapack = ~np.isfinite(err)  # tier 3 reports no error of its own
+        if lapack.any():
+            err[lapack] = plane_error(flat[lapack], angles[lapack], planes[lapack])
+    elif engine == "scipy":
+        angles, planes, count = _schur_scipy(flat, angle_rule)
+        err = plane_error(flat, angles, planes)
     else:
-        raise ValueError(f"decompose: method must be 'ga' or 'schur', got {method!r}")
+        raise ValueError(f"decompose: engine must be 'batched' or 'scipy', got {engine!r}")
     if sort:
         angles, planes = _sort_planes(angles, planes)
+    mask, flat_distance = _within(flat, err, flat_distance)
+    reason = _reasons(mask, err, flat_distance, n, method, beta)
     k = n // 2
     return Decomposition(
         angles.reshape(batch + (k,)),
         planes.reshape(batch + (k, 2, n)),
         m,
-        distance,
+        None if flat_distance is None else flat_distance.reshape(batch),
         count.reshape(batch),
         method,
         fallbacks,
+        _error=err.reshape(batch),
+        mask=mask.reshape(batch),
+        reason=reason.reshape(batch),
+        beta=used_beta.reshape(batch),
     )
+
+
+# --- accuracy of a result --------------------------------------------------------------------------------
+NOISE_FACTOR = 10.0  # the error a decomposition may add to the input's own distance from SO(n)
+ROUNDING = 4e-14  # per dimension: exact rotations reconstruct to ≤ 1.5e-13 (n ≤ 15, tests/rotations)
+
+
+def tolerance(distance, n):
+    """What the input explains: ``NOISE_FACTOR · distance + ROUNDING · n``.
+
+    The distance ``‖MᵀM − I‖_F / 2`` is the input's own noise (to first order its Frobenius distance to
+    O(n), which no rotation can beat); the batched Schur check accepts the same 10× (``_schur_eigh``).
+    The rounding term is the error of a backward-stable decomposition of an exact rotation: below the
+    ``10⁻¹²`` that exact rotations are held to for every ``n ≤ 15``.
+
+    Examples
+    --------
+    >>> float(tolerance(0.0, 15)), float(tolerance(1e-3, 4))
+    (6e-13, 0.01000000000016)
+    """
+    return NOISE_FACTOR * np.asarray(distance, float) + ROUNDING * n
+
+
+def plane_error(m, angles, planes):
+    """``‖M − Π R_{P_i}(θ_i)‖_F`` per matrix, in two products (for ``m (b, n, n)``, ``planes (b, k, 2, n)``).
+
+    For orthonormal planes the product of the planar rotations is the sum
+    ``I + Σ_i (cos θ_i − 1)(u_i u_iᵀ + v_i v_iᵀ) + sin θ_i (v_i u_iᵀ − u_i v_iᵀ) = I + W D Wᵀ``
+    (``W = [u_1 v_1 … u_k v_k]``, ``D`` block diagonal); rows whose planes are not orthonormal to
+    ``10⁻¹³`` get the product itself, so the value never understates the error.
+    """
+    big, n = m.shape[0], m.shape[-1]
+    k = n // 2
+    if big == 0:
+        return np.zeros(0)
+    w = planes.reshape(big, 2 * k, n)  # rows u_1, v_1, u_2, …
+    c, s = np.cos(angles) - 1, np.sin(angles)
+    # (D Wᵀ) rows: row 2i = (c u_i − s v_i)ᵀ... as rows of D W (D acts on the row index of W)
+    dw = np.empty_like(w)
+    u, v = w[:, 0::2], w[:, 1::2]
+    dw[:, 0::2] = c[..., None] * u - s[..., None] * v
+    dw[:, 1::2] = s[..., None] * u + c[..., None] * v
+    diff = m - np.eye(n) - np.swapaxes(w, 1, 2) @ dw
+    err = np.sqrt(np.einsum("bij,bij->b", diff, diff))
+    gram = w @ np.swapaxes(w, 1, 2) - np.eye(2 * k)
+    loose = np.flatnonzero(~(np.sqrt(np.einsum("bij,bij->b", gram, gram)) <= 1e-13))
+    if loose.size:
+        rec = _product(plane_rotation(planes[loose, :, 0], planes[loose, :, 1], angles[loose]))
+        err[loose] = np.linalg.norm(m[loose] - rec, axis=(-2, -1))
+    return err
+
+
+def _within(m, err, distance):
+    """``mask = err ≤ tolerance``; the distance is computed only for rows above the rounding floor."""
+    n = m.shape[-1]
+    floor = ROUNDING * n
+    mask = err <= floor
+    if mask.all():
+        return mask, distance
+    if distance is None:
+        rows = np.flatnonzero(~mask)
+        part = orthogonality_distance(m[rows])
+        mask[rows] = err[rows] <= tolerance(part, n)
+        distance = np.full(len(m), np.nan)
+        distance[rows] = part
+        if not np.all(np.isfinite(distance)):
+            distance = None if mask.all() else distance
+        return mask, distance
+    return err <= tolerance(distance, n), distance
+
+
+def _reasons(mask, err, distance, n, method, beta):
+    """``""`` where valid, else the error against the tolerance and what to try."""
+    bad = np.flatnonzero(~mask)
+    if not bad.size:
+        return np.zeros(mask.shape, dtype="<U1")
+    text = []
+    for i in bad:
+        e, d = err[i], distance[i]
+        line = (
+            f"reconstruction error {e:.2g} > tolerance {tolerance(d, n):.2g}"
+            f" ({NOISE_FACTOR:g} x distance from SO(n) {d:.2g} + rounding {ROUNDING * n:.2g})"
+        )
+        if not np.isfinite(e):
+            line = "the decomposition is not finite"
+        elif method == "ga" and beta is not None and beta > 0:
+            line += f"; beta = {beta:g} deg grouped unequal angles: try beta=None"
+        elif method == "ga" and beta is not None:
+            line += "; try beta=None"
+        text.append(line)
+    out = np.zeros(mask.shape, dtype=f"<U{max(len(t) for t in text)}")
+    out[bad] = text
+    return out
 
 
 def _sort_planes(angles, planes):
@@ -321,7 +483,43 @@ def svd_angles(s, r):
     return np.degrees(2 * np.arcsin(np.clip(pair / 2, 0.0, 1.0)))
 
 
-def _ga(m, beta, precision, pair_rule, refine):
+def noise_beta(s, r, distance):
+    """The data-driven LQI margin in degrees: the widest angle interval the input's noise leaves open.
+
+    A perturbation ``E`` of ``Y`` moves each singular value of ``Y − I`` by at most ``‖E‖₂``. The input's
+    distance ``η = ‖YᵀY − I‖_F / 2`` from O(n) measures the symmetric part of ``E`` (in the frame of the
+    rotation); counting as much again for the skew part, which no orthogonality test sees, gives
+    ``δs = √2 η``, plus ``8 n ε`` for the SVD's own rounding. The angle ``θ_j = 2 arcsin(s̄_j / 2)`` of a
+    singular pair is then known only within ``[2 arcsin((s̄_j − δs)/2), 2 arcsin((s̄_j + δs)/2)]``; two
+    angles whose intervals overlap cannot be told apart by the SVD, so ``β`` is the widest interval
+    (near ``π`` it widens as ``√δs``: arcsin is flat there).
+
+    Parameters
+    ----------
+    s : ndarray ``(b, n)``
+        Singular values of ``Y − I``, decreasing.
+    r : ndarray of int ``(b,)``
+        Number of rotation planes (singular pairs above the rank threshold).
+    distance : ndarray ``(b,)``
+
+    Examples
+    --------
+    >>> s = np.array([[1.0, 1.0, 0.5, 0.5]])
+    >>> noise_beta(s, np.array([2]), np.array([1e-3])).round(3)  # degrees
+    array([0.187])
+    """
+    n = s.shape[-1]
+    k = n // 2
+    delta = np.sqrt(2) * np.asarray(distance, float)[:, None] + 8 * n * EPS
+    pair = (s[:, 0 : 2 * k : 2] + s[:, 1 : 2 * k : 2]) / 2
+    hi = np.arcsin(np.clip((pair + delta) / 2, 0.0, 1.0))
+    lo = np.arcsin(np.clip((pair - delta) / 2, 0.0, 1.0))
+    width = np.where(np.arange(k) < np.asarray(r)[:, None], 2 * (hi - lo), 0.0)
+    return np.degrees(width.max(axis=-1, initial=0.0))
+
+
+def _ga(m, beta, precision, pair_rule, refine, distance):
+    """Alg. 3 on a flat batch: angles, planes, plane count, the β used, and the blocks (LQI components)."""
     big, n = m.shape[0], m.shape[-1]
     k = n // 2
     u_svd, s, _ = np.linalg.svd(m - np.eye(n))
@@ -329,39 +527,107 @@ def _ga(m, beta, precision, pair_rule, refine):
     tol = n * s[:, :1] * factor  # Matlab orth-style threshold (Alg. 3 step 3)
     rank = np.sum(s > tol, axis=-1)
     r = np.minimum(rank // 2, k)  # [R] an odd noisy rank is rounded down to even (spec §5 step 3)
+    used = noise_beta(s, r, distance) if beta is None else np.full(big, float(beta))
+    starts = _lqi_starts(svd_angles(s, k), used, r)
+    if refine:
+        # merge consecutive components whose singular pairs are closer than REFINE_GAP: singular vectors
+        # of Y − I for pairs a gap g apart are mixed by ≈ 30 ε / g (measured: 7·10⁻¹³ at g = 10⁻²), so
+        # such components do not span invariant planes to 10⁻¹³; their union does, and the refined
+        # Alg. 2 (_alg2_ritz) splits it exactly
+        starts[:, 1:] &= ~(s[:, 1 : 2 * k - 1 : 2] - s[:, 2 : 2 * k : 2] < REFINE_GAP)
+    # one integer per LQI pattern: r in the high bits, the component starts (below r) in the low bits
+    live = np.arange(k) < r[:, None]
+    key = (r << k) | np.sum((starts & live) << np.arange(k), axis=-1)
     angles = np.zeros((big, k))
     planes = np.zeros((big, k, 2, n))
-    patterns = {}
-    for b in range(big):
-        # GROUP_ATOL also groups angles the SVD cannot tell apart (near π its angles carry ~1e-6° errors):
-        # their separate singular-vector pairs would not span invariant planes
-        pattern = [len(c) for c in lqi(svd_angles(s[b], r[b]).tolist(), beta, GROUP_ATOL)]
-        if refine:
-            pattern = _merge_close(pattern, s[b, 0 : 2 * r[b] : 2], s[b, 1 : 2 * r[b] : 2])
-        patterns.setdefault(tuple(pattern), []).append(b)
-    for pattern, idx in patterns.items():
-        idx = np.asarray(idx)
+    keys, inverse = np.unique(key, return_inverse=True)
+    groups = []
+    for g, code in enumerate(keys):
+        idx = np.flatnonzero(inverse == g)
+        pattern = _pattern(int(code), k)
         a, p = _ga_group(u_svd[idx], m[idx], pattern, pair_rule, refine)
         angles[idx], planes[idx] = a, p
-    return angles, planes, r
+        groups.append((idx, pattern))
+    return angles, planes, r, used, (u_svd, groups)
 
 
-def _merge_close(pattern, first, second):
-    """Merge consecutive LQI components whose singular pairs are closer than ``REFINE_GAP``.
+def _lqi_starts(angles, beta, r):
+    """Alg. 1 vectorised over the batch: ``starts[b, j]`` is True where pair ``j`` opens a new component.
 
-    Singular vectors of ``Y − I`` for pairs a gap ``g`` apart are mixed by ``≈ 30 ε / g`` (measured:
-    7·10⁻¹³ at ``g = 10⁻²``), so components closer than ``REFINE_GAP = 0.1`` do not span invariant
-    planes to ``10⁻¹³``; their union does, and the refined Alg. 2 (:func:`_alg2_ritz`) splits it exactly.
+    The same greedy rule as :func:`lqi` (with its ``GROUP_ATOL`` slack): ``α`` joins the component of the
+    current top ``Θ`` when ``Θ − β − atol ≤ α``. GROUP_ATOL also groups angles the SVD cannot tell apart
+    (near π its angles carry ~1e-6° errors): their separate singular-vector pairs would not span
+    invariant planes.
     """
-    out, c0 = [pattern[0]], pattern[0]
-    for alpha in pattern[1:]:
-        # the last singular value of the previous component against the first of this one
-        if second[c0 - 1] - first[c0] < REFINE_GAP:
-            out[-1] += alpha
-        else:
-            out.append(alpha)
-        c0 += alpha
-    return out
+    big, k = angles.shape
+    starts = np.zeros((big, k), bool)
+    if k == 0:
+        return starts
+    starts[:, 0] = True
+    top = angles[:, 0].copy()
+    for j in range(1, k):
+        new = angles[:, j] < top - beta - GROUP_ATOL
+        starts[:, j] = new
+        top = np.where(new, angles[:, j], top)
+    return starts
+
+
+def _pattern(code, k):
+    """Component lengths ``[α_1, …]`` of a pattern key of :func:`_ga`."""
+    r = code >> k
+    cuts = [j for j in range(r) if j == 0 or code >> j & 1] + [r]
+    return [b - a for a, b in zip(cuts[:-1], cuts[1:], strict=True)] if r else []
+
+
+def _ga_redo(m, angles, planes, err, distance, blocks):
+    """Matrices over their tolerance: a Schur step on each block's subspace, then on the whole matrix.
+
+    A block (an LQI component, or a pair the SVD split off) spans ``W = U[:, c0 : c0 + 2α]``; when ``W``
+    is invariant, the real Schur form of ``B = Wᵀ M W`` (:func:`_schur_batched`, size ``2α``) gives
+    planes ``W · (its planes)`` that are exact whatever the angles inside the block. A block that is not
+    invariant (the SVD mixed it with a neighbour) is fixed only by a Schur step on a larger subspace: the
+    whole matrix. The better of the old and the new result is kept for each matrix.
+    """
+    n = m.shape[-1]
+    bad = np.flatnonzero(~(err <= tolerance(distance, n)))
+    if not bad.size:
+        return angles, planes, err, 0
+    u_svd, groups = blocks
+    angles, planes, err = angles.copy(), planes.copy(), err.copy()
+    for idx, pattern in groups:
+        rows = np.intersect1d(idx, bad)
+        if rows.size:
+            a, p = _block_schur(u_svd[rows], m[rows], pattern)
+            _keep_better(m, rows, a, p, angles, planes, err)
+    still = bad[~(err[bad] <= tolerance(distance[bad], n))]
+    if still.size:
+        a, p, _, _, _ = _schur_batched(m[still], "atan2")
+        _keep_better(m, still, a, p, angles, planes, err)
+    return angles, planes, err, int(bad.size)
+
+
+def _keep_better(m, rows, a, p, angles, planes, err):
+    e = plane_error(m[rows], a, p)
+    better = e < err[rows]
+    rows = rows[better]
+    angles[rows], planes[rows], err[rows] = a[better], p[better], e[better]
+
+
+def _block_schur(w, y, pattern):
+    """Planes and angles from a real Schur step on each block ``Wᵀ Y W`` of ``pattern`` (see _ga_redo)."""
+    n = w.shape[-1]
+    k = n // 2
+    us, vs, angles, c0 = [], [], [], 0
+    for alpha in pattern + [1] * (k - sum(pattern)):
+        sub = w[:, :, c0 : c0 + 2 * alpha]
+        b = np.swapaxes(sub, 1, 2) @ y @ sub
+        a, p, _, _, _ = _schur_batched(b, "atan2")
+        us.append(np.einsum("gnc,gkc->gkn", sub, p[:, :, 0]))
+        vs.append(np.einsum("gnc,gkc->gkn", sub, p[:, :, 1]))
+        angles.append(a)
+        c0 += 2 * alpha
+    u, v = np.concatenate(us, axis=1), np.concatenate(vs, axis=1)
+    return np.concatenate(angles, axis=1), np.stack([u, v], axis=2)
 
 
 def _ga_group(w, y, pattern, pair_rule, refine):
@@ -423,6 +689,9 @@ def _alg2_ritz(sub, y, alpha):
             first = _unit(_reject(z[:, None, :], done)[:, 0])
         second = _nearest_ritz(basis, x, ritz, lam, i)
         vv = np.where((_defect(b, x, first) <= _defect(b, x, second))[:, None], first, second)
+        # a second Gram–Schmidt pass ("twice is enough"): near θ = 0 or π, ȳ − (ȳ·x̄) x̄ is tiny and one
+        # rejection leaves it ε / |sin θ| off the planes built (measured 1.5e-9 on noisy near-π input)
+        vv = _unit(_reject(vv[:, None, :], done)[:, 0])
         basis = np.concatenate([basis, x[:, :, None], vv[:, :, None]], axis=-1)
         out.append((np.einsum("gnc,gc->gn", sub, x), np.einsum("gnc,gc->gn", sub, vv)))
     return out

@@ -36,6 +36,9 @@ import sympy as sp
 from symnum import kernels, polys
 
 __all__ = [
+    "Distances",
+    "Poses",
+    "REASONS",
     "distances",
     "poses",
     "solution_count",
@@ -60,6 +63,76 @@ CHUNK = 4096  # instances per pass: the working set stays in cache
 EVEN = [0, 4, 5, 6]  # basis positions of 1, x2x3, x1x3, x1x2 (Macaulay E_0 order)
 ODD = [1, 2, 3, 7]  # x3, x2, x1, x1x2x3
 POLISHED = 1e-13  # relative residual of (2.1) after which "fast" roots get no further Newton step
+EPS = np.finfo(float).eps
+ROUNDING_FACTOR = 20  # ≥ 2√3 · 3 · √3 = 18, see _pose_and_bound
+
+#: Why a solution slot is masked out (index = the code in the results' ``reason``).
+REASONS = (
+    "",
+    "no further real positive solution",
+    "not finite",
+    "ill-posed: parallel rays or a side of length 0",
+    "collinear world points: the rotation about their line is free",
+    "world points too far from their origin (|X| >> depth): float64 cannot check R X + t to tol;"
+    " centre the world coordinates",
+)
+VALID, NO_MORE, NOT_FINITE, ILL_POSED, COLLINEAR, UNVERIFIABLE = range(len(REASONS))
+
+
+class _Result(tuple):
+    """A result tuple (unpacked as before) that also carries ``residual`` and ``reason`` per slot.
+
+    ``code`` is per instance (``batch``): why its masked-out slots are empty (an index into REASONS)."""
+
+    def __new__(cls, values, residual, code):
+        out = super().__new__(cls, values)
+        out.residual, out.code = residual, code
+        return out
+
+    def __getnewargs__(self):
+        return tuple(self), self.residual, self.code
+
+    @property
+    def mask(self):
+        """True where the slot holds a valid solution."""
+        return self[-1]
+
+    @property
+    def reason(self):
+        """Why each slot is masked out (:data:`REASONS`); the empty string where it is valid."""
+        return np.where(self.mask, "", np.asarray(np.asarray(REASONS)[self.code])[..., None])
+
+
+class Distances(_Result):
+    """``(x, mask)`` of :func:`distances`, with ``residual`` and ``reason``."""
+
+    @property
+    def x(self):
+        return self[0]
+
+
+class Poses(_Result):
+    """``(R, t, mask)`` of :func:`poses`, with ``residual`` and ``reason``."""
+
+    @property
+    def R(self):
+        return self[0]
+
+    @property
+    def t(self):
+        return self[1]
+
+
+def _instance_code(world, y, independent, code):
+    """Per instance: NOT_FINITE, COLLINEAR (``independent`` False) or ``code`` (from the (2.1) check).
+
+    Only the instances that are not ``NO_MORE`` already are looked at (the finiteness test is the cost)."""
+    out = np.where(independent, code, COLLINEAR).astype(np.int8)
+    bad = np.flatnonzero(out != NO_MORE)
+    if bad.size:
+        finite = np.isfinite(world[bad]).all(axis=(-2, -1)) & np.isfinite(y[bad]).all(axis=(-2, -1))
+        out[bad[~finite]] = NOT_FINITE
+    return out
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -166,7 +239,8 @@ def _macaulay(a2, b2, c2, p, q, r):
 
 
 def _eigen_route(kernel, a2, b2, c2, p, q, r, x1_from_eigenvalue):
-    t = kernel(p, q, r, a2, b2, c2)
+    with np.errstate(all="ignore"):  # coplanar rays: the kernel's denominator is 0, rows masked below
+        t = kernel(p, q, r, a2, b2, c2)
     good = np.isfinite(t).all(axis=(-2, -1))
     t = np.where(good[:, None, None], t, 0.0)
     w, v = np.linalg.eig(t)
@@ -359,12 +433,18 @@ def _solve_flat(a2, b2, c2, p, q, r, method, tol, sort=True):
         Instance and solution slot of each accepted root; slots 0, 1, ... in increasing PA.
     l1, l2, l3 : float arrays (M,)
         PA, PB, PC, polished.
+    res : float array (M,)
+        Their relative residuals of (2.1).
+    code : int array (N,)
+        Per instance: ``NO_MORE`` for well-posed input, else why it is ill-posed (see :data:`REASONS`).
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     with np.errstate(invalid="ignore"):
-        ok = np.isfinite(a2 + b2 + c2 + p + q + r) & (a2 > 0) & (b2 > 0) & (c2 > 0)
+        finite = np.isfinite(a2 + b2 + c2 + p + q + r)
+        ok = finite & (a2 > 0) & (b2 > 0) & (c2 > 0)
         ok &= (np.abs(p) < 1) & (np.abs(q) < 1) & (np.abs(r) < 1)  # parallel rays: ill-posed
+    code = np.where(ok, NO_MORE, np.where(finite, ILL_POSED, NOT_FINITE))
     defaults = (1.0, 1.0, 1.0, 0.5, 0.5, 0.5)
     vals = [np.where(ok, v, w) for v, w in zip((a2, b2, c2, p, q, r), defaults, strict=True)]
     if method == "fast":
@@ -389,18 +469,18 @@ def _solve_flat(a2, b2, c2, p, q, r, method, tol, sort=True):
         l1, l2, l3, res = _gauss_newton(lam[:, 0], lam[:, 1], lam[:, 2], *par, steps=3)
     with np.errstate(invalid="ignore"):
         keep = (res <= tol) & (l1 > 0) & (l2 > 0) & (l3 > 0)
-    inst, l1, l2, l3 = inst[keep], l1[keep], l2[keep], l3[keep]
+    inst, l1, l2, l3, res = inst[keep], l1[keep], l2[keep], l3[keep], res[keep]
     if not sort:  # poses: the order of the solutions is free; slots are the caller's (after its checks)
-        return inst, None, l1, l2, l3
+        return inst, None, l1, l2, l3, res, code
     # Sort by (instance, PA) and drop repeated copies of one root (a double root on two lines).
     order = np.lexsort((l1, inst))
-    inst, l1, l2, l3 = inst[order], l1[order], l2[order], l3[order]
+    inst, l1, l2, l3, res = inst[order], l1[order], l2[order], l3[order], res[order]
     scale = 1e-9 * np.maximum(np.maximum(l1, l2), l3)
     same = np.abs(np.diff(l1)) + np.abs(np.diff(l2)) + np.abs(np.diff(l3)) <= scale[1:]
     first = np.ones(len(inst), dtype=bool)
     first[1:] = ~(same & (inst[1:] == inst[:-1]))
-    inst, l1, l2, l3 = inst[first], l1[first], l2[first], l3[first]
-    return inst, _slots(inst), l1, l2, l3
+    inst, l1, l2, l3, res = inst[first], l1[first], l2[first], l3[first], res[first]
+    return inst, _slots(inst), l1, l2, l3, res, code
 
 
 def _slots(inst):
@@ -424,9 +504,18 @@ def distances(a, b, c, alpha, beta, gamma, *, method="fast", tol=1e-10):
 
     Returns
     -------
-    x : ndarray, shape ``batch + (4, 3)``
-        (PA, PB, PC) per solution, valid ones first sorted by PA; NaN where masked.
-    mask : ndarray of bool, shape ``batch + (4,)``
+    Distances
+        A tuple ``(x, mask)`` (unpack it as before) that also carries ``residual`` and ``reason``:
+
+        x : ndarray, shape ``batch + (4, 3)``
+            (PA, PB, PC) per solution, valid ones first sorted by PA; NaN where masked.
+        mask : ndarray of bool, shape ``batch + (4,)``
+            True where the slot holds a real positive root whose relative residual of (2.1) is ≤ `tol`.
+        residual : ndarray, shape ``batch + (4,)``
+            That residual (:func:`residuals`); NaN where masked.
+        reason : ndarray of str, shape ``batch + (4,)``
+            "" where valid, else why not (:data:`REASONS`): no further real positive root, ill-posed
+            input (parallel rays, a non-positive side), non-finite input.
 
     Examples
     --------
@@ -439,17 +528,28 @@ def distances(a, b, c, alpha, beta, gamma, *, method="fast", tol=1e-10):
     >>> x, mask = distances(150, 140, 170, *np.radians([40, 39, 45]), method="macaulay")
     >>> int(mask.sum()), float(np.round(x[0, 0], 4))
     (4, 107.786)
+    >>> out = distances(150, 140, 170, *np.radians([30, 30, 45]))
+    >>> bool(out.residual[0].max() < 1e-12), out.reason.tolist()[2:]
+    (True, ['no further real positive solution', 'no further real positive solution'])
     """
     a2, b2, c2, p, q, r = _params(a, b, c, alpha, beta, gamma)
     shape = a2.shape
     flat = [v.reshape(-1) for v in (a2, b2, c2, p, q, r)]
     x = np.full((a2.size, 4, 3), np.nan)
+    res = np.full((a2.size, 4), np.nan)
     mask = np.zeros((a2.size, 4), dtype=bool)
+    code = np.zeros(a2.size, dtype=np.int8)
     for start in range(0, a2.size, CHUNK):
-        inst, slot, l1, l2, l3 = _solve_flat(*(v[start : start + CHUNK] for v in flat), method, tol)
+        inst, slot, l1, l2, l3, r_, c_ = _solve_flat(*(v[start : start + CHUNK] for v in flat), method, tol)
         x[start + inst, slot] = np.stack([l1, l2, l3], axis=-1)
+        res[start + inst, slot] = r_
+        code[start : start + len(c_)] = c_
         mask[start + inst, slot] = True
-    return x.reshape(shape + (4, 3)), mask.reshape(shape + (4,))
+    return Distances(
+        (x.reshape(shape + (4, 3)), mask.reshape(shape + (4,))),
+        res.reshape(shape + (4,)),
+        code.reshape(shape),
+    )
 
 
 def solution_count(a, b, c, alpha, beta, gamma, *, method="fast"):
@@ -504,10 +604,19 @@ def poses(world_points, bearings, *, method="fast", tol=1e-9):
 
     Returns
     -------
-    R : ndarray, ``batch + (4, 3, 3)``
-    t : ndarray, ``batch + (4, 3)``
-    mask : ndarray of bool, ``batch + (4,)``
-        Degenerate input (collinear points, parallel bearings, NaN) gives an all-False mask.
+    Poses
+        A tuple ``(R, t, mask)`` (unpack it as before) that also carries ``residual`` and ``reason``:
+
+        R : ndarray, ``batch + (4, 3, 3)``
+        t : ndarray, ``batch + (4, 3)``
+        mask : ndarray of bool, ``batch + (4,)``
+            True where the slot holds a pose whose constraint violation (:func:`pose_residuals`) is
+            ≤ `tol`. Degenerate input (collinear points, parallel bearings, NaN) gives an all-False mask.
+        residual : ndarray, ``batch + (4,)``
+            An upper bound of that violation (the exact value for the poses that needed the full
+            polish); NaN where masked.
+        reason : ndarray of str, ``batch + (4,)``
+            "" where valid, else why not (:data:`REASONS`).
 
     Examples
     --------
@@ -528,19 +637,27 @@ def poses(world_points, bearings, *, method="fast", tol=1e-9):
     world, y = world.reshape(n, 3, 3), y.reshape(n, 3, 3)
     R = np.empty((n, 4, 3, 3))
     T = np.empty((n, 4, 3))
+    res = np.empty((n, 4))
     mask = np.zeros((n, 4), dtype=bool)
+    code = np.empty(n, dtype=np.int8)
     for start in range(0, n, CHUNK):  # chunks that stay in cache: elementwise passes run ~2× faster
         part = slice(start, start + CHUNK)
-        R[part], T[part] = np.nan, np.nan  # filled chunk by chunk: still in cache when written
+        R[part], T[part], res[part] = np.nan, np.nan, np.nan  # filled chunk by chunk: still in cache
         if method == "fast":
-            _poses_fast(world[part], y[part], tol, R[part], T[part], mask[part])
+            _poses_fast(world[part], y[part], tol, R[part], T[part], res[part], mask[part], code[part])
         else:
-            _poses_chunk(world[part], y[part], method, tol, R[part], T[part], mask[part])
-    return R.reshape(shape + (4, 3, 3)), T.reshape(shape + (4, 3)), mask.reshape(shape + (4,))
+            _poses_chunk(
+                world[part], y[part], method, tol, R[part], T[part], res[part], mask[part], code[part]
+            )
+    return Poses(
+        (R.reshape(shape + (4, 3, 3)), T.reshape(shape + (4, 3)), mask.reshape(shape + (4,))),
+        res.reshape(shape + (4,)),
+        code.reshape(shape),
+    )
 
 
-def _poses_chunk(world, y, method, tol, R, T, mask):
-    """poses() on one chunk, written into the output slices R, T, mask."""
+def _poses_chunk(world, y, method, tol, R, T, res, mask, code):
+    """poses() on one chunk, written into the output slices R, T, res (violation), mask and code."""
     X = [tuple(world[:, i, k].copy() for k in range(3)) for i in range(3)]
     Y = [tuple(y[:, i, k].copy() for k in range(3)) for i in range(3)]
     with np.errstate(all="ignore"):
@@ -552,18 +669,27 @@ def _poses_chunk(world, y, method, tol, R, T, mask):
         # Collinear points leave the rotation about their line free: rejected (relative area test).
         ok = _dot(normal, normal) > 1e-20 * np.maximum(np.maximum(a2, b2), c2) ** 2
     p, q, r = _dot(Y[0], Y[1]), _dot(Y[0], Y[2]), _dot(Y[1], Y[2])
-    inst, slot, l1, l2, l3 = _solve_flat(a2, b2, c2, p, q, r, method, 1e-8, sort=False)
+    inst, slot, l1, l2, l3, _, instance = _solve_flat(a2, b2, c2, p, q, r, method, 1e-8, sort=False)
+    code[:] = _instance_code(world, y, ok, instance)
     keep = ok[inst]
     inst, l1, l2, l3 = inst[keep], l1[keep], l2[keep], l3[keep]
     Xs = [[c[inst] for c in v] for v in X]
     Ys = [[c[inst] for c in v] for v in Y]
     rot, t = _align((l1, l2, l3), Xs, Ys)
-    with np.errstate(invalid="ignore"):
-        good = _violation(rot, t, Xs, Ys, behind_check=not tol < 1) <= tol
+    viol = _violation(rot, t, Xs, Ys, behind_check=not tol < 1)
+    with np.errstate(all="ignore"):
+        good = viol <= tol
+        # the rounding of R X_i + t alone (see _rounding_bound): what float64 cannot check to `tol`
+        size = np.max([np.abs(c) for v in Xs for c in v], axis=0) + np.max(np.abs(t), axis=0)
+        unverifiable = np.unique(
+            inst[size * ROUNDING_FACTOR * EPS / np.minimum(np.minimum(l1, l2), l3) > tol]
+        )
+    code[unverifiable] = UNVERIFIABLE
     inst = inst[good]
     slot = _slots(inst)
     R[inst, slot] = np.stack([np.stack(row, axis=-1) for row in rot], axis=-2)[good]
     T[inst, slot] = np.stack(t, axis=-1)[good]
+    res[inst, slot] = viol[good]
     mask[inst, slot] = True
 
 
@@ -572,9 +698,9 @@ _XINV, _D, _X1, _Y, _PAR = slice(0, 9), slice(9, 15), slice(15, 18), slice(18, 2
 _ROWS = 33
 
 
-def _poses_fast(world, y, tol, R, T, mask):
-    """poses(method="fast") on one chunk, written into R, T, mask: Lambda Twist, one Newton step, the
-    pose and a bound of its constraint violation; candidates above `tol` get the full polish of
+def _poses_fast(world, y, tol, R, T, res, mask, code):
+    """poses(method="fast") on one chunk, written into R, T, res, mask, code: Lambda Twist, one Newton
+    step, the pose and a bound of its constraint violation; candidates above `tol` get the full polish of
     :func:`_retry` (accepted only if they then pass the exact check).
 
     Per-instance quantities (X⁻¹, X_1, edge vectors, bearings, parameters of (2.1)) are computed once and
@@ -598,8 +724,10 @@ def _poses_fast(world, y, tol, R, T, mask):
         area = np.einsum("in,in->n", normal, normal)
         # Collinear points leave the rotation about their line free: rejected (relative area test). The
         # comparisons are False for NaN: non-finite input is rejected too.
-        ok = area > 1e-20 * np.maximum(np.maximum(a2, b2), c2) ** 2
-        ok &= (np.abs(p) < 1) & (np.abs(q) < 1) & (np.abs(r) < 1)
+        collinear = ~(area > 1e-20 * np.maximum(np.maximum(a2, b2), c2) ** 2)
+        parallel = ~((np.abs(p) < 1) & (np.abs(q) < 1) & (np.abs(r) < 1))
+        ok = ~collinear & ~parallel
+    code[:] = _instance_code(world, y, ~collinear, np.where(parallel, ILL_POSED, NO_MORE))
     lam = _lambda_twist(*S[_PAR])  # garbage where not ok: masked below
     with np.errstate(all="ignore"):
         cand = ok & (lam[0] > 0) & (lam[1] > 0) & (lam[2] > 0)  # False for NaN: complex roots
@@ -621,22 +749,28 @@ def _poses_fast(world, y, tol, R, T, mask):
         lam[i].reshape(-1).take(flat, out=dist[i], mode="clip")
     _newton_step(dist, g[_PAR])
     rot, t, bound = _pose_and_bound(dist, g)
+    rounding = _rounding_bound(dist, g, t)  # pose_residuals evaluates R X_i + t in float64 too
+    bound += rounding
     with np.errstate(invalid="ignore"):
         good = bound <= min(tol, 0.5)
+        unverifiable = np.unique(inst[rounding > tol])
     if not good.all():
         retry = np.nonzero(~good & np.isfinite(dist).all(axis=0))[0]
         more = _retry(dist[:, retry], g[:, retry], inst[retry], tol)
-        inst, rot, t = inst[good], rot[:, good], t[:, good]
+        inst, rot, t, bound = inst[good], rot[:, good], t[:, good], bound[good]
         if len(more[0]):
             inst = np.concatenate([inst, more[0]])
             order = np.argsort(inst, kind="stable")
             inst = inst[order]
             rot = np.concatenate([rot, more[1]], axis=1)[:, order]
             t = np.concatenate([t, more[2]], axis=1)[:, order]
+            bound = np.concatenate([bound, more[3]])[order]
     pos = 4 * inst + _slots(inst)  # valid solutions first
     R.reshape(-1, 9)[pos] = rot.T
     T.reshape(-1, 3)[pos] = t.T
+    res.reshape(-1)[pos] = bound
     mask.reshape(-1)[pos] = True
+    code[unverifiable] = UNVERIFIABLE
 
 
 def _newton_step(dist, par):
@@ -657,7 +791,7 @@ def _newton_step(dist, par):
 
 def _pose_and_bound(dist, g):
     """R = Y X⁻¹ (Lambda Twist), t = λ_1 y_1 − R X_1, and an upper bound of :func:`pose_residuals` at
-    (R, t), up to the rounding of R X_i + t (of order ε (|X_i| + |t|) / λ_i).
+    (R, t), up to the rounding of R X_i + t (of order ε (|X_i| + |t|) / λ_i, :func:`_rounding_bound`).
 
     With e_1 = λ_1y_1 − λ_2y_2, e_2 = λ_1y_1 − λ_3y_3, d_1 = X_1 − X_2, d_2 = X_1 − X_3: R X_1 + t = λ_1 y_1,
     R X_2 + t − λ_2 y_2 = −(R d_1 − e_1) and R X_3 + t − λ_3 y_3 = −(R d_2 − e_2); with
@@ -704,6 +838,22 @@ def _pose_and_bound(dist, g):
     return rot.reshape(9, m), t, worst
 
 
+def _rounding_bound(dist, g, t):
+    """The rounding of R X_i + t, which :func:`pose_residuals` evaluates, as a violation (M,).
+
+    Each component of R X_i + t is within 3ε (|X_i|₂ + |t|_∞), so |unit(R X_i + t) − y_i| is within
+    2√3 · 3ε (√3 |X_i|_∞ + |t|_∞) / λ_i. It matters only for world points far from their origin
+    (|X| ≫ depth), where it can exceed the tolerance: the pose is then as good as float64 holds it but
+    cannot be checked to it (found by tests/property/test_p3p.py).
+    """
+    m = dist.shape[1]
+    with np.errstate(all="ignore"):
+        size = np.abs(g[_X1]).max(axis=0) + np.abs(g[_D].reshape(2, 3, m)).max(axis=(0, 1))
+        size += np.abs(t).max(axis=0)
+        size *= ROUNDING_FACTOR * EPS / dist.min(axis=0)
+    return size
+
+
 def _cross_into(u, v, out):
     np.multiply(u[1], v[2], out=out[0])
     out[0] -= u[2] * v[1]
@@ -724,10 +874,11 @@ def _retry(dist, g, inst, tol):
     X = [tuple(x1), tuple(x1[i] - d[0, i] for i in range(3)), tuple(x1[i] - d[1, i] for i in range(3))]
     Y = [tuple(g[_Y].reshape(3, 3, -1)[k]) for k in range(3)]
     rot, t = _align((l1[keep], l2[keep], l3[keep]), X, Y)
+    viol = _violation(rot, t, X, Y, behind_check=not tol < 1)
     with np.errstate(invalid="ignore"):
-        good = _violation(rot, t, X, Y, behind_check=not tol < 1) <= tol
+        good = viol <= tol
     rot = np.array([rot[i][j][good] for i in range(3) for j in range(3)])
-    return inst[good], rot, np.array([c[good] for c in t])
+    return inst[good], rot, np.array([c[good] for c in t]), viol[good]
 
 
 def _align(lam, X, Y):
