@@ -1,0 +1,713 @@
+"""Gröbner bases on the exact engine: Buchberger with the Gebauer–Möller criteria and the sugar strategy.
+
+Bondyfalat 2000, III §1.1.1 (Theorems 8–9) uses Gröbner bases to decide ideal membership, with a
+Rabinowitsch variable for the non-degeneracy conditions; this module computes them on the elements of a
+:class:`~symnum.polys.ring.PolyRing`, for every domain of the engine:
+
+* ``QQ`` and ``ZZ``: on FLINT's integer polynomials (``fmpz_mpoly``) with primitive representatives — the
+  S-polynomial (``fmpz_mpoly.spoly``) and the full reduction by the whole basis
+  (``reduction_primitive_part``, FLINT's ``quasidivrem_ideal``) run in C. Over ``ZZ`` the basis is the
+  one of the ideal over ℚ, returned with primitive integer representatives (positive leading
+  coefficient); over ``QQ`` it is monic.
+* ``GF(p)``: on ``nmod_mpoly``, monic; the reduction repeats FLINT's division by one polynomial
+  (``divmod``, which removes in C every term divisible by the divisor's leading term) until no
+  divisor applies.
+* ``QQ(u)`` (a ring with ``params``, lex only): fraction-free over ℤ[x, u]. The leading term is the one
+  in the variables x, its coefficient a polynomial in u; a reduction step is the pseudo-reduction
+  ``a·r − c·m·g`` (``a``, ``c`` the x-leading coefficients, divided by their gcd), and the content in
+  ℤ[u] (:func:`~symnum.polys.ring.content_in_params`) is removed from each new element. A divisor
+  whose leading term is a pure power ``x_i^d`` (the common case: triangular sets) reduces all at once by
+  the pseudo-remainder in ``x_i`` (:func:`~symnum.polys.ring.prem_raw`). The result is the reduced basis
+  of the ideal of ℚ(u)[x], each element scaled to a primitive polynomial of ℤ[x, u].
+
+Which algorithm runs where (``method="auto"``), from ``benchmarks/exact_engine.py``: over ``QQ`` and
+``ZZ``, FLINT's own Buchberger (``fmpz_mpoly_vec.buchberger_naive``, no criteria, all in C) is tried
+first within limits on the basis length and coefficient size, and is the fastest where it finishes
+(katsura-5/6, cyclic-5: milliseconds to a second); where it exceeds its limits (it blows up on
+katsura-7 and cyclic-6, and on lex bases), the Gebauer–Möller loop of this module starts again from
+the input (FLINT's partial result past its limits is not always a basis of the ideal). Over
+``GF(p)`` and ``QQ(u)`` only this module's loop applies. ``method="buchberger"`` forces our loop,
+``method="flint"`` FLINT's (``QQ``/``ZZ`` only). A modular route (bases over ``GF(p)`` lifted to ℚ) can
+plug in beside them: the loop is written once over an arithmetic object per domain (:class:`_Arith`).
+
+Examples
+--------
+>>> from symnum.polys.ring import PolyRing
+>>> R = PolyRing(["y", "x", "z"], "QQ", "lex")
+>>> y, x, z = R.gens
+>>> groebner([x - y**2, z - y**3])  # the twisted cubic (t, t², t³), y = t eliminated first
+[y**2 - x, y*x - z, y*z - x**2, x**3 - z**2]
+>>> ideal_member(x**3 - z**2, [x - y**2, z - y**3])
+True
+>>> eliminate([x - y**2, z - y**3], [y])
+[x**3 - z**2]
+"""
+
+import heapq
+import math
+
+import flint
+
+from .ring import (
+    PolyElement,
+    PolyRing,
+    RingError,
+    _context,
+    content_in_params,
+    exquo_raw,
+    prem_raw,
+)
+
+#: limits of FLINT's naive Buchberger before the Gebauer–Möller loop takes over (basis length, terms of
+#: one polynomial, bits of a coefficient)
+FLINT_LIMITS = (60, 4000, 2000)
+RABINOWITSCH = "z_rabinowitsch"
+
+
+def _order_key(order):
+    """Sort key of exponent tuples for a FLINT order (larger key = larger monomial)."""
+    if order == "lex":
+        return tuple
+    if order == "deglex":
+        return lambda m: (sum(m), m)
+    return lambda m: (sum(m), tuple(-e for e in reversed(m)))
+
+
+def _lcm(a, b):
+    return tuple(max(i, j) for i, j in zip(a, b, strict=True))
+
+
+def _divides(a, b):
+    """Monomial `a` divides `b`."""
+    return all(i <= j for i, j in zip(a, b, strict=True))
+
+
+def _coprime(a, b):
+    return not any(i and j for i, j in zip(a, b, strict=True))
+
+
+class _Elt:
+    """One basis element in the loop: raw polynomial, leading exponent, order key and sugar degree."""
+
+    __slots__ = ("f", "lm", "key", "sugar", "lc", "pure")
+
+    def __init__(self, f, lm, key, sugar, lc=None):
+        self.f, self.lm, self.key, self.sugar, self.lc = f, lm, key, sugar, lc
+        nz = [i for i, e in enumerate(lm) if e]
+        self.pure = nz[0] if len(nz) == 1 else -1  # lm = x_i^d: pseudo-remainder in x_i reduces by it
+
+
+# ---------------------------------------------------------------------------------------------------
+# arithmetic per domain: the loop below is written once over these
+
+
+class _Arith:
+    """Raw FLINT arithmetic of Buchberger's loop for one ring (subclasses: per domain)."""
+
+    def __init__(self, ring):
+        self.ring = ring
+        self.n = ring.nvars
+        self.key = _order_key(ring.order)
+
+    def lead(self, f):
+        return f.monomial(0)[: self.n]
+
+    def elt(self, f, sugar=None):
+        lm = self.lead(f)
+        return _Elt(f, lm, self.key(lm), sum(lm) if sugar is None else sugar, self.leading_coefficient(f))
+
+    def leading_coefficient(self, f):
+        return None
+
+    def is_unit(self, f):
+        return f.is_constant()
+
+    def zero(self):
+        return self.ctx.from_dict({})
+
+    def term(self, exp):
+        return self.ctx.term(exp_vec=exp)
+
+
+class _IntegerArith(_Arith):
+    """ZZ and QQ: primitive integer representatives; S-polynomials and reductions in C."""
+
+    def __init__(self, ring):
+        super().__init__(ring)
+        self.ctx = ring.ctx if ring.kind == "ZZ" else _context("ZZ", ring.names, ring.order, None)
+        self._vec_elts, self._vec = (), None
+
+    def to_raw(self, e):
+        return self.normalise(e.raw if self.ring.kind == "ZZ" else _clear_denominators(e.raw, self.ctx))
+
+    def from_raw(self, f):
+        if self.ring.kind == "ZZ":
+            return self.ring._new(f)
+        g = self.ring.ctx.from_dict(f.to_dict())
+        return self.ring._new(g / g.leading_coefficient())
+
+    def normalise(self, f):
+        if f.is_zero():
+            return f
+        _, f = f.primitive()
+        return -f if f.leading_coefficient() < 0 else f
+
+    def spoly(self, a, b):
+        return a.f.spoly(b.f)
+
+    def reduce(self, f, elts):
+        if not elts or f.is_zero():
+            return self.normalise(f)
+        old = self._vec_elts
+        if len(old) != len(elts) or any(a is not b for a, b in zip(old, elts, strict=True)):
+            # the basis changes only on update: one FLINT vector per basis
+            self._vec_elts, self._vec = tuple(elts), flint.fmpz_mpoly_vec([e.f for e in elts], self.ctx)
+        return self.normalise(f.reduction_primitive_part(self._vec))
+
+
+class _ModularArith(_Arith):
+    """GF(p): monic polynomials; reduction by repeated division by one polynomial (in C)."""
+
+    def __init__(self, ring):
+        super().__init__(ring)
+        self.ctx = ring.ctx
+
+    def to_raw(self, e):
+        return self.normalise(e.raw)
+
+    def from_raw(self, f):
+        return self.ring._new(f)
+
+    def normalise(self, f):
+        if f.is_zero():
+            return f
+        return f / f.leading_coefficient()
+
+    def spoly(self, a, b):
+        m = _lcm(a.lm, b.lm)
+        return a.f * self.term(_sub(m, a.lm)) - b.f * self.term(_sub(m, b.lm))
+
+    def reduce(self, f, elts):
+        return self.normalise(_divide_out(f, [e.f for e in elts]))
+
+
+class _ParamArith(_Arith):
+    """QQ(u): numerators in ℤ[x, u] (lex, x before u); coefficients of x-monomials in ℤ[u]."""
+
+    def __init__(self, ring):
+        super().__init__(ring)
+        self.ctx = ring.ctx
+        self.k = len(ring.param_names)
+
+    def to_raw(self, e):
+        return self.normalise(e.raw)  # the denominator in u is a unit
+
+    def from_raw(self, f):
+        return self.ring._new(f)
+
+    def is_unit(self, f):
+        return not any(f.degrees()[: self.n])
+
+    def head(self, f):
+        """Leading x-exponent, its coefficient in ℤ[u] (raw, x-free) and the number of its terms."""
+        n, xm = self.n, f.monomial(0)[: self.n]
+        k, size = 1, len(f)
+        while k < size and f.monomial(k)[:n] == xm:
+            k += 1
+        zero = (0,) * n
+        c = self.ctx.from_dict({zero + f.monomial(i)[n:]: f.coefficient(i) for i in range(k)})
+        return xm, c, k
+
+    def leading_coefficient(self, f):
+        return self.head(f)[1]
+
+    def normalise(self, f):
+        if f.is_zero():
+            return f
+        c = content_in_params(self.ring, f)
+        return f if c.is_one() else exquo_raw(f, c)
+
+    def spoly(self, a, b):
+        m = _lcm(a.lm, b.lm)
+        ca, cb = _cofactors(a.lc, b.lc)
+        pad = (0,) * self.k
+        return a.f * (cb * self.term(_sub(m, a.lm) + pad)) - b.f * (ca * self.term(_sub(m, b.lm) + pad))
+
+    def reduce(self, f, elts, exact=False):
+        """Pseudo-reduction of `f` by `elts`: ``(r, scale)`` with ``scale·f − r`` in the ideal when
+        `exact` (scale in ℤ[u]), else the primitive remainder."""
+        done, scale = self.zero(), self.ctx.constant(1)
+        r = f
+        pad = (0,) * self.k
+        while not r.is_zero():
+            xm, c, _ = self.head(r)
+            g = next((e for e in elts if _divides(e.lm, xm)), None)
+            if g is None:  # an irreducible x-monomial: move it to the remainder
+                head = c * self.term(xm + pad)
+                done, r = done + head, r - head
+                continue
+            if g.pure >= 0 and not exact:
+                before = r.degrees()[g.pure]
+                r = prem_raw(r, g.f, g.pure)
+                if not done.is_zero():
+                    done = done * g.lc ** (before - g.lm[g.pure] + 1)
+                continue
+            a, cr = _cofactors(g.lc, c)
+            r = r * a - g.f * (cr * self.term(_sub(xm, g.lm) + pad))
+            if not a.is_one():
+                done, scale = done * a, scale * a
+        if exact:
+            return done, scale
+        return self.normalise(done)
+
+
+def _sub(a, b):
+    return tuple(i - j for i, j in zip(a, b, strict=True))
+
+
+def _cofactors(a, b):
+    """``(a/h, b/h)`` with h = gcd(a, b) (polynomials in ℤ[u]): the least multipliers of a cancellation."""
+    if a.is_constant() and b.is_constant():
+        h = math.gcd(int(a.leading_coefficient()), int(b.leading_coefficient()))
+    elif a.is_constant() or b.is_constant():
+        h = math.gcd(int(a.content()), int(b.content()))
+    else:
+        h = a.gcd(b)
+        if h.is_one():
+            return a, b
+        return exquo_raw(a, h), exquo_raw(b, h)
+    if h == 1:
+        return a, b
+    return exquo_raw(a, a.context().constant(h)), exquo_raw(b, b.context().constant(h))
+
+
+def _divide_out(f, divisors):
+    """Remainder of `f` by `divisors` over a field: FLINT's division by each, repeated to a fixed point."""
+    r = f
+    changed = True
+    while changed and not r.is_zero():
+        changed = False
+        for g in divisors:
+            q, rem = divmod(r, g)
+            if not q.is_zero():
+                r, changed = rem, True
+                if r.is_zero():
+                    break
+    return r
+
+
+def _clear_denominators(f, zctx):
+    """The primitive integer multiple of an ``fmpq_mpoly`` in the integer context `zctx`."""
+    terms = f.to_dict()
+    den = math.lcm(*(int(c.q) for c in terms.values())) if terms else 1
+    return zctx.from_dict({m: int(c.p) * (den // int(c.q)) for m, c in terms.items()})
+
+
+def _arith(ring):
+    if ring.kind in ("ZZ", "QQ"):
+        return _IntegerArith(ring)
+    if ring.kind == "GF":
+        return _ModularArith(ring)
+    return _ParamArith(ring)
+
+
+# ---------------------------------------------------------------------------------------------------
+# Buchberger's loop
+
+
+class _Pairs:
+    """Critical pairs: a dict for the Gebauer–Möller deletions, a heap for the selection (sugar degree,
+    then the least lcm)."""
+
+    def __init__(self, key, sugar=True):
+        self.key, self.sugar, self.live, self.heap = key, sugar, {}, []
+
+    def add(self, i, j, elts):
+        a, b = elts[i], elts[j]
+        m = _lcm(a.lm, b.lm)
+        d = sum(m)
+        sugar = max(a.sugar + d - sum(a.lm), b.sugar + d - sum(b.lm))
+        self.live[(i, j)] = m
+        # lex: the normal strategy (least lcm first) completes the basis in the small variables first;
+        # the sugar degree, made for degree orders, lets lex reductions climb to huge degrees
+        heapq.heappush(self.heap, (sugar if self.sugar else 0, self.key(m), sugar, i, j))
+
+    def pop(self):
+        while self.heap:
+            _, _, sugar, i, j = heapq.heappop(self.heap)
+            if self.live.pop((i, j), None) is not None:
+                return sugar, i, j
+        return None
+
+    def __bool__(self):
+        return bool(self.live)
+
+
+class _Loop:
+    """Buchberger's algorithm with the Gebauer–Möller update (Becker–Weispfenning, GROEBNERNEWS2)."""
+
+    def __init__(self, arith, deadline=None):
+        self.arith, self.deadline = arith, deadline
+        self.elts, self.basis, self.pairs = [], [], _Pairs(arith.key, arith.ring.order != "lex")
+
+    def reducers(self):
+        return sorted((self.elts[i] for i in self.basis), key=lambda e: e.key)
+
+    def add(self, f, sugar=None):
+        self.elts.append(self.arith.elt(f, sugar))
+        self.update(len(self.elts) - 1)
+
+    def update(self, ih):
+        elts, h = self.elts, self.elts[ih]
+        mh = h.lm
+        # new pairs (h, g): keep one pair per minimal lcm, then drop the coprime ones (criterion 1)
+        cand = {g: _lcm(mh, elts[g].lm) for g in self.basis}
+        keep = []
+        for g, m in cand.items():
+            if _coprime(mh, elts[g].lm):
+                keep.append((g, m, True))
+                continue
+            dominated = any(
+                other != g and _divides(mo, m) and (mo != m or other < g) for other, mo in cand.items()
+            )
+            if not dominated:
+                keep.append((g, m, False))
+        # old pairs (g1, g2) whose lcm lt(h) divides strictly (criterion 2, chain criterion)
+        for (i, j), m in list(self.pairs.live.items()):
+            if _divides(mh, m) and _lcm(elts[i].lm, mh) != m and _lcm(elts[j].lm, mh) != m:
+                del self.pairs.live[(i, j)]
+        for g, _, coprime in keep:
+            if not coprime:
+                self.pairs.add(g, ih, elts)
+        self.basis = [g for g in self.basis if not _divides(mh, elts[g].lm)] + [ih]
+
+    def run(self, polys):
+        arith = self.arith
+        for f in sorted(polys, key=lambda f: arith.key(arith.lead(f))):
+            self.add(f)
+        while self.pairs:
+            if self.deadline is not None:
+                self.deadline.check()
+            sugar, i, j = self.pairs.pop()
+            h = arith.reduce(arith.spoly(self.elts[i], self.elts[j]), self.reducers())
+            if h.is_zero():
+                continue
+            if arith.is_unit(h):
+                return [h]
+            # the reduction may raise the degree (lex): the sugar is at least the true degree
+            self.add(h, max(sugar, sum(arith.lead(h)) if arith.ring.order != "lex" else _degree(arith, h)))
+        return [self.elts[i].f for i in self.basis]
+
+
+def _degree(arith, f):
+    """Total degree of `f` in the variables (not the parameters)."""
+    if arith.ring.kind != "QQ(u)":
+        return f.total_degree()
+    return max(sum(m[: arith.n]) for m in f.monoms())
+
+
+def _interreduce(arith, polys, deadline=None, rounds=8):
+    """Reduce each polynomial by the smaller ones until nothing changes (the input's autoreduction)."""
+    polys = [f for f in polys if not f.is_zero()]
+    for _ in range(rounds):
+        polys.sort(key=lambda f: arith.key(arith.lead(f)))
+        out, changed = [], False
+        for f in polys:
+            if deadline is not None:
+                deadline.check()
+            r = arith.reduce(f, [arith.elt(g) for g in out]) if out else f
+            if r.is_zero():
+                changed = True
+                continue
+            if arith.is_unit(r):
+                return [r]
+            changed |= r != f
+            out.append(r)
+        polys = out
+        if not changed:
+            break
+    return polys
+
+
+def _reduced(arith, basis, deadline=None):
+    """The reduced basis from a minimal one: each element's tail reduced by the others."""
+    elts = [arith.elt(f) for f in basis]
+    elts.sort(key=lambda e: e.key)
+    # minimal: drop the elements whose leading term another one divides
+    minimal = [
+        e for e in elts if not any(o is not e and _divides(o.lm, e.lm) and o.key < e.key for o in elts)
+    ]
+    dedup = []
+    for e in minimal:
+        if not any(d.lm == e.lm for d in dedup):
+            dedup.append(e)
+    out = []
+    for e in dedup:
+        if deadline is not None:
+            deadline.check()
+        others = [o for o in dedup if o is not e]
+        out.append(arith.reduce(e.f, others) if others else e.f)
+    return sorted(out, key=lambda f: arith.key(arith.lead(f)), reverse=True)
+
+
+def _flint_buchberger(arith, polys, limits=FLINT_LIMITS):
+    """FLINT's naive Buchberger in C within `limits`: ``(basis, finished)``."""
+    vec = flint.fmpz_mpoly_vec(list(polys), arith.ctx)
+    if limits is None:
+        basis, ok = vec.buchberger_naive(), True
+    else:
+        basis, ok = vec.buchberger_naive(limits=limits)
+    return [arith.normalise(basis[i]) for i in range(len(basis))], ok
+
+
+# ---------------------------------------------------------------------------------------------------
+# public API
+
+
+def _common_ring(polys, what="polys"):
+    polys = list(polys)
+    ring = next((p.ring for p in polys if isinstance(p, PolyElement)), None)
+    if ring is None:
+        if not polys:
+            raise ValueError(f"{what}: empty input (give at least one polynomial of a PolyRing)")
+        raise TypeError(
+            f"{what}: elements of a PolyRing expected (convert SymPy expressions with ring.from_sympy)"
+        )
+    out = []
+    for p in polys:
+        if isinstance(p, PolyElement):
+            if p.ring != ring:
+                raise RingError(f"{what}: elements of {ring!r} and {p.ring!r} mixed")
+            out.append(p)
+        else:
+            out.append(ring(p))
+    return ring, out
+
+
+def groebner(polys, *, reduced=True, deadline=None, method="auto"):
+    """Gröbner basis of the ideal generated by `polys` (elements of one :class:`PolyRing`).
+
+    Parameters
+    ----------
+    polys : sequence of PolyElement
+        Generators (zero polynomials are dropped); numbers are converted in their ring.
+    reduced : bool, default True
+        The reduced basis (monic over fields, primitive over ℤ and ℚ(u)), sorted by decreasing leading
+        term in the ring's order; ``False`` returns the basis as the loop found it (minimal, not
+        inter-reduced).
+    deadline : object with ``check()``, optional
+        Called in the pair loop (e.g. :class:`symnum.proving.proof.Deadline`); it raises when time is up.
+    method : {"auto", "buchberger", "flint"}
+        See the module docstring.
+
+    Returns
+    -------
+    list of PolyElement
+        ``[1]`` for the unit ideal, ``[]`` for the zero ideal.
+
+    Examples
+    --------
+    >>> from symnum.polys.ring import PolyRing
+    >>> R = PolyRing(["x", "y"], "QQ", "grevlex")
+    >>> x, y = R.gens
+    >>> groebner([x**2 + y**2 - 1, x - y])
+    [y**2 - 1/2, x - y]
+    >>> K = PolyRing(["x", "y"], params=["u"])
+    >>> x, y = K.gens
+    >>> (u,) = K.params
+    >>> groebner([u * x - 1, x * y - u])
+    [x*u - 1, y - u**2]
+    """
+    ring, polys = _common_ring(polys)
+    if method not in ("auto", "buchberger", "flint"):
+        raise ValueError(f"unknown method {method!r}: 'auto', 'buchberger' or 'flint'")
+    arith = _arith(ring)
+    raw = [arith.to_raw(p) for p in polys if not p.is_zero()]
+    if not raw:
+        return []
+    basis = _basis(arith, raw, deadline, method)
+    if len(basis) == 1 and arith.is_unit(basis[0]):
+        return [ring.one]
+    if reduced:
+        basis = _reduced(arith, basis, deadline)
+    else:
+        basis = sorted(basis, key=lambda f: arith.key(arith.lead(f)), reverse=True)
+    return [arith.from_raw(f) for f in basis]
+
+
+def _basis(arith, raw, deadline, method):
+    """A (not necessarily reduced) Gröbner basis of raw polynomials, or ``[unit]``."""
+    if method == "flint" or (method == "auto" and isinstance(arith, _IntegerArith)):
+        if not isinstance(arith, _IntegerArith):
+            raise ValueError(f"method='flint' needs QQ or ZZ, not {arith.ring.domain}")
+        basis, ok = _flint_buchberger(arith, raw, None if method == "flint" else FLINT_LIMITS)
+        if ok or method == "flint":
+            return basis
+        # past its limits FLINT's partial result is not always a basis of the ideal (katsura-4, lex):
+        # the loop starts again from the input
+    raw = _interreduce(arith, raw, deadline)
+    if len(raw) == 1 and arith.is_unit(raw[0]):
+        return raw
+    return _Loop(arith, deadline).run(raw)
+
+
+def normal_form(f, basis, deadline=None):
+    """The remainder of `f` by the division by `basis` (unique when `basis` is a Gröbner basis).
+
+    Over ``QQ``, ``GF(p)`` and ``QQ(u)`` the normal form itself (``f − normal_form`` is in the ideal);
+    over ``ZZ`` (no division) its primitive integer multiple.
+
+    Examples
+    --------
+    >>> from symnum.polys.ring import PolyRing
+    >>> R = PolyRing(["x", "y"], "QQ", "lex")
+    >>> x, y = R.gens
+    >>> G = groebner([x**2 - y, y**2 - 2])
+    >>> normal_form(x**5, G)
+    2*x
+    """
+    ring, items = _common_ring([f, *basis], "normal_form")
+    f, basis = items[0], [g for g in items[1:] if not g.is_zero()]
+    if not basis or f.is_zero():
+        return f
+    if ring.kind == "QQ" or ring.kind == "GF":
+        return ring._new(_divide_out(f.raw, [g.raw for g in _by_key(ring, basis)]))
+    arith = _arith(ring)
+    elts = sorted((arith.elt(arith.to_raw(g)) for g in basis), key=lambda e: e.key)
+    if ring.kind == "ZZ":
+        return ring._new(arith.reduce(f.raw, elts))
+    r, scale = arith.reduce(f.raw, elts, exact=True)
+    return PolyElement(ring, r, scale if f.den is None else scale * f.den)
+
+
+def _by_key(ring, polys):
+    key = _order_key(ring.order)
+    return sorted(polys, key=lambda g: key(g.raw.monomial(0)[: ring.nvars]))
+
+
+def is_groebner(basis, deadline=None):
+    """True when every S-polynomial of `basis` reduces to 0 by `basis` (Buchberger's criterion).
+
+    Examples
+    --------
+    >>> from symnum.polys.ring import PolyRing
+    >>> R = PolyRing(["x", "y"], "QQ", "lex")
+    >>> x, y = R.gens
+    >>> is_groebner([x**2 - y, x * y - 1]), is_groebner(groebner([x**2 - y, x * y - 1]))
+    (False, True)
+    """
+    ring, basis = _common_ring(basis, "is_groebner")
+    arith = _arith(ring)
+    elts = sorted((arith.elt(arith.to_raw(g)) for g in basis if not g.is_zero()), key=lambda e: e.key)
+    for i, a in enumerate(elts):
+        for b in elts[i + 1 :]:
+            if _coprime(a.lm, b.lm):
+                continue  # Buchberger's first criterion: the S-polynomial reduces to 0
+            if deadline is not None:
+                deadline.check()
+            if not arith.reduce(arith.spoly(a, b), elts).is_zero():
+                return False
+    return True
+
+
+def ideal_member(f, polys, deadline=None):
+    """Is `f` in the ideal generated by `polys`? (normal form by the reduced Gröbner basis is 0)
+
+    Examples
+    --------
+    >>> from symnum.polys.ring import PolyRing
+    >>> R = PolyRing(["x", "y"], "GF(7)", "grevlex")
+    >>> x, y = R.gens
+    >>> ideal_member(x**3 - y**3, [x - y]), ideal_member(x + 1, [x - y])
+    (True, False)
+    """
+    ring, items = _common_ring([f, *polys], "ideal_member")
+    f = items[0]
+    if f.is_zero():
+        return True
+    basis = groebner(items[1:], deadline=deadline) if any(not p.is_zero() for p in items[1:]) else []
+    return bool(basis) and normal_form(f, basis, deadline).is_zero()
+
+
+def extended_ring(ring, first=(), name=RABINOWITSCH, order=None):
+    """`ring` with a new variable `name` placed first (largest) and the variables `first` moved before
+    the others: the ring of a Rabinowitsch variable or of an elimination."""
+    first = [ring.names[ring.index(v)] for v in first]
+    rest = [n for n in ring.names if n not in first]
+    names = ([name] if name else []) + first + rest
+    if name in ring.names or name in ring.param_names:
+        raise ValueError(f"{name!r} is already a variable of {ring!r}")
+    domain = "QQ" if ring.kind == "QQ(u)" else ring.domain
+    return PolyRing(names, domain, order or ring.order, params=ring.param_symbols)
+
+
+def saturation(polys, s, deadline=None):
+    """Reduced Gröbner basis of the saturation ``I : s^∞ = ⟨I, 1 − z·s⟩ ∩ K[x]`` (Rabinowitsch).
+
+    The basis of ``⟨I, 1 − z·s⟩`` is computed in an extended ring with z first in lex order (an
+    elimination order for z); its z-free elements generate the saturation and are returned in the
+    original ring (recomputed in the ring's own order when it is not lex).
+
+    Examples
+    --------
+    >>> from symnum.polys.ring import PolyRing
+    >>> R = PolyRing(["x", "y"], "QQ", "lex")
+    >>> x, y = R.gens
+    >>> saturation([x * y, x**2], x)
+    [1]
+    >>> saturation([x**2 * y, x * y**2], x)  # x·y·⟨x, y⟩ : x^∞
+    [y]
+    """
+    ring, items = _common_ring([s, *polys], "saturation")
+    s, polys = items[0], items[1:]
+    E = extended_ring(ring, order="lex")
+    z = E.gens[0]
+    gens = [p.set_ring(E) for p in polys] + [E.one - z * s.set_ring(E)]
+    basis = groebner(gens, deadline=deadline)
+    keep = [g for g in basis if g.degree(z) <= 0]
+    out = [_normalised(ring, g.set_ring(ring)) for g in keep]
+    if ring.order != "lex" and out:
+        out = groebner(out, deadline=deadline)
+    return _sorted(ring, out)
+
+
+def eliminate(polys, variables, deadline=None):
+    """Generators of ``I ∩ K[other variables]`` (Bondyfalat 2000, III Theorem 9): the elements free of
+    `variables` of the lex Gröbner basis with `variables` first; returned in the original ring.
+
+    Examples
+    --------
+    >>> from symnum.polys.ring import PolyRing
+    >>> R = PolyRing(["t", "x", "y"], "QQ", "grevlex")
+    >>> t, x, y = R.gens
+    >>> eliminate([x - t**2, y - t], [t])
+    [y**2 - x]
+    """
+    ring, polys = _common_ring(polys, "eliminate")
+    E = extended_ring(ring, first=variables, name=None, order="lex")
+    idx = [E.index(ring.names[ring.index(v)]) for v in variables]
+    basis = groebner([p.set_ring(E) for p in polys], deadline=deadline)
+    keep = [g.set_ring(ring) for g in basis if not any(g.degrees()[i] for i in idx)]
+    return _sorted(ring, [_normalised(ring, g) for g in keep])
+
+
+def _normalised(ring, g):
+    """`g` monic (fields) or primitive with a positive leading coefficient in `ring`'s own order."""
+    arith = _arith(ring)
+    return arith.from_raw(arith.to_raw(g))
+
+
+def _sorted(ring, polys):
+    key = _order_key(ring.order)
+    return sorted(polys, key=lambda g: key(g.raw.monomial(0)[: ring.nvars]), reverse=True)
+
+
+__all__ = [
+    "eliminate",
+    "extended_ring",
+    "groebner",
+    "ideal_member",
+    "is_groebner",
+    "normal_form",
+    "saturation",
+]
