@@ -209,14 +209,11 @@ class _ParamArith(_Arith):
         return not any(f.degrees()[: self.n])
 
     def head(self, f):
-        """Leading x-exponent, its coefficient in ℤ[u] (raw, x-free) and the number of its terms."""
-        n, xm = self.n, f.monomial(0)[: self.n]
-        k, size = 1, len(f)
-        while k < size and f.monomial(k)[:n] == xm:
-            k += 1
-        zero = (0,) * n
-        c = self.ctx.from_dict({zero + f.monomial(i)[n:]: f.coefficient(i) for i in range(k)})
-        return xm, c, k
+        """Leading x-exponent, its coefficient in ℤ[u] (x-free) and the rest of `f`: one C division by the
+        monomial (lex, x first: the terms divisible by it are exactly those of the leading x-monomial)."""
+        xm = f.monomial(0)[: self.n]
+        c, rest = divmod(f, self.term(xm + (0,) * self.k))
+        return xm, c, rest
 
     def leading_coefficient(self, f):
         return self.head(f)[1]
@@ -240,11 +237,10 @@ class _ParamArith(_Arith):
         r = f
         pad = (0,) * self.k
         while not r.is_zero():
-            xm, c, _ = self.head(r)
+            xm, c, rest = self.head(r)
             g = next((e for e in elts if _divides(e.lm, xm)), None)
             if g is None:  # an irreducible x-monomial: move it to the remainder
-                head = c * self.term(xm + pad)
-                done, r = done + head, r - head
+                done, r = done + (r - rest), rest
                 continue
             if g.pure >= 0 and not exact:
                 before = r.degrees()[g.pure]

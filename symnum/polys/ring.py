@@ -708,24 +708,36 @@ class PolyElement:
 
 
 def coefficient_raw(f, i, k):
-    """Coefficient of ``x_i^k`` in the FLINT polynomial `f` (the other variables kept)."""
+    """Coefficient of ``x_i^k`` in the FLINT polynomial `f` (the other variables kept).
+
+    Two C passes, no loop over terms: the quotient by the monomial ``x_i^k`` (FLINT's division moves
+    every term divisible by it), then ``x_i = 0``.
+    """
     if f.is_zero():
         return f
-    ctx = f.context()
-    terms = {}
-    for m, c in f.terms():
-        if m[i] == k:
-            terms[m[:i] + (0,) + m[i + 1 :]] = c
-    return ctx.from_dict(terms)
+    if f.degrees()[i] < k:
+        return f.context().from_dict({})
+    q = divmod(f, f.context().gen(i) ** k)[0] if k else f
+    return q.subs({i: 0}) if q.degrees()[i] > 0 else q
 
 
 def split_by_degree(f, i):
-    """``{k: coefficient of x_i^k}`` of a FLINT polynomial, in one pass over its terms."""
-    ctx = f.context()
+    """``{k: coefficient of x_i^k}`` (the non-zero ones) of a FLINT polynomial.
+
+    ``c_0 = f(x_i = 0)``, then ``(f − c_0)/x_i`` exactly, once per degree: C passes, no loop over terms.
+    """
     parts = {}
-    for m, c in f.terms():
-        parts.setdefault(m[i], {})[m[:i] + (0,) + m[i + 1 :]] = c
-    return {k: ctx.from_dict(t) for k, t in parts.items()}
+    if f.is_zero():
+        return parts
+    x, d = f.context().gen(i), f.degrees()[i]
+    for k in range(d):
+        c = f.subs({i: 0})
+        if not c.is_zero():
+            parts[k] = c
+            f = f - c
+        f = f / x
+    parts[d] = f
+    return parts
 
 
 def prem_raw(f, g, i):
@@ -769,19 +781,22 @@ def exquo_raw(f, g):
 
 
 def content_in_params(ring, f):
-    """gcd in ℤ[u] of the coefficients of the x-monomials of `f` (sign of the leading one)."""
+    """gcd in ℤ[u] of the coefficients of the x-monomials of `f` (sign of the leading one).
+
+    One FLINT gcd: a common divisor of `f` and of its leading x-coefficient ``c`` (free of x) divides
+    every x-coefficient, so the content is ``gcd(f, c)``.
+    """
     if f.is_zero():
         return f
-    parts = PolyElement(ring, f).coefficients()
-    coeffs = sorted(parts.values(), key=len)
-    g = coeffs[0]
-    for c in coeffs[1:]:
-        if g.is_constant():
-            break
-        g = g.gcd(c)
-    if g.is_constant():
-        g = f.context().constant(math.gcd(*(int(c.content()) for c in coeffs)))
-    lead = parts[max(parts)] if ring.order == "lex" else coeffs[0]
+    ctx, n = f.context(), ring.nvars
+    if ring.order == "lex":
+        lead = divmod(f, ctx.term(exp_vec=f.monomial(0)[:n] + (0,) * (ctx.nvars() - n)))[0]
+    else:  # the x-leading monomial is not the first term: the coefficients, shortest first
+        lead = min(PolyElement(ring, f).coefficients().values(), key=len)
+    if lead.is_constant():
+        g = ctx.constant(math.gcd(int(lead.leading_coefficient()), int(f.content())))
+    else:
+        g = f.gcd(lead)
     if lead.leading_coefficient() * g.leading_coefficient() < 0:
         g = -g
     return g
