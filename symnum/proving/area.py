@@ -8,16 +8,23 @@ invariant of the point is replaced by the expansion of its rule (bilinearity) an
 simplified by FLINT's gcd (:class:`~symnum.polys.fraction.FracField`). What remains involves free points
 only and is checked in coordinates of the free points (O at the origin, the second on the x-axis).
 
-Quadratic constructions (a line and a circle, or two circles, with no known common point) are outside
-Chou–Gao–Zhang's rational constructions ([CGZ94] only admit the *second* intersection through a known
-point — here ``other_intersection``, a rational rule). They are handled by adjoining the root: the point
-is ``X = B + t·D`` with ``a t² + b t + c = 0`` (a, b, c polynomials in the invariants of earlier points).
+Quadratic constructions (a line and a circle, or two circles — by their radical axis — with no known
+common point) are outside Chou–Gao–Zhang's rational constructions ([CGZ94] admit only the *second*
+intersection through a known point: here ``other_intersection``, a rational rule, the reflection of the
+known point in the line of centres or its second point on the line). They are handled by adjoining the
+root: the point is ``X = B + t·D`` with ``a t² + b t + c = 0`` (a, b, c polynomials in the invariants
+of earlier points, :meth:`~symnum.proving.vectors.VectorBackend.define_quadratic`); no root is chosen.
 Once X is eliminated the numerator and denominator are pseudo-divided by the quadratic in t (Wu's
 reduction, III §1.1, on one variable), so t keeps degree ≤ 1 down to the free coordinates. A remainder
 that vanishes identically proves the conclusion for *both* roots of every quadratic (like Wu's
 method over the unsplit chain). Otherwise the product of the conclusion over all choices of the roots
 (its norm, t·t̄ = c/a, t + t̄ = −b/a) decides: not identically zero — the conclusion fails for every
 choice, ``disproved``; zero — it holds for some choices only, ``unknown`` (never a disproof).
+
+References
+----------
+.. [CGZ94] S.-C. Chou, X.-S. Gao, J.-Z. Zhang, *Machine Proofs in Geometry*, World Scientific, 1994
+   (the thesis's [CGZ94], III §1.2.2: Props 3–6 are its rules for points on lines and intersections).
 
 Examples
 --------
@@ -110,6 +117,8 @@ def _coefficients(f, i):
 def _compose(f, slots, images, common):
     """``f(slots = images / common) · common^e`` and e (the largest total degree of f in `slots`)."""
     parts = _split(f, slots)
+    if not parts:  # f = 0
+        return f, 0
     e = max(sum(k) for k in parts)
     powers = [{0: f.context().constant(1)} for _ in slots]
     cpow = {0: f.context().constant(1)}
