@@ -260,11 +260,15 @@ class VectorBackend:
     def point(self, name):
         return {} if self._position[name] == 0 else {(name, 0): self.one}
 
-    def define(self, name, vec, ndg=()):
+    def check_ndg(self, ndg):
+        """Raise :class:`DegenerateConstruction` when a condition fails identically (before dividing)."""
         for expr, text in ndg:
             if self.is_zero(expr):
                 raise DegenerateConstruction(f"degenerate construction: {text} fails identically")
-            self.ndg.append((expr, text))
+
+    def define(self, name, vec, ndg=()):
+        self.check_ndg(ndg)
+        self.ndg += list(ndg)
         self._new_point(name)
         self.rules[name] = vec
         return self.point(name)
