@@ -46,7 +46,8 @@ def _naive(st, conn):
     m = coordinate_model(st)
     u = list(m.params)
     z = sympy.Symbol("z")
-    polys = [e.poly for e in m.chain] + [1 - z * m.conclusions[0]]
+    # the baseline is SymPy's groebner over QQ(u): the model's engine polynomials converted at this edge
+    polys = [e.poly.to_sympy() for e in m.chain] + [1 - z * m.conclusions[0].to_sympy()]
     basis = sympy.groebner(polys, z, *m.variables, order="lex", domain=sympy.QQ.frac_field(*u))
     conn.send(list(basis.exprs) == [1])
 
