@@ -14,8 +14,9 @@ from symnum.proving.runner import load_corpus
 CORPUS = load_corpus()
 TRUE = [s for s in CORPUS if s.expect]
 FALSE = [s for s in CORPUS if not s.expect]
-#: the fastest method of the statements Wu does not prove quickly (every other one: Wu)
-FASTEST = {"segments-on-circle": "groebner", "miquel": "area"}
+#: the fastest method of the statements Wu does not prove quickly (none since Wu runs on the exact engine:
+#: segments-on-circle and miquel, once Gröbner's and the area method's, take Wu 0.2 s and 0.05 s)
+FASTEST = {}
 
 
 @pytest.mark.parametrize("st", TRUE, ids=[s.name for s in TRUE])
