@@ -27,6 +27,7 @@ import sympy
 
 from symnum import kernels
 from symnum.polys import triangular
+from symnum.polys.ring import PolyRing
 from symnum.polys.triangular import TriangularSet, coefficients_raw
 
 from . import wu
@@ -95,7 +96,7 @@ def _short(p, width=90):
 
 def _factors(p, order=None):
     """Non-constant factors of an initial (the NDG conditions it stands for; engine elements)."""
-    if p.is_coefficient() and p.raw.is_constant():
+    if p.raw.is_constant():
         return []
     return [f for f, _ in p.factor()[1] if not f.raw.is_constant()]
 
@@ -106,10 +107,11 @@ def _factors(p, order=None):
 
 @dataclass
 class WuProblem:
-    """What Wu's method works on: the order, the ring, the hypotheses' chain and the conclusions."""
+    """What Wu's method works on: the order (SymPy symbols, smallest first), the ring
+    (``PolyRing(reversed(order), "ZZ")``), the conclusions, the NDG text and the triangular set."""
 
     order: list
-    ring: object
+    ring: PolyRing
     conclusions: list
     ndg: list
     chain: list = field(default_factory=list)
