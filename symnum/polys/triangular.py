@@ -11,7 +11,9 @@ factorisation then normalises every factor to a positive initial.
 Every loop below runs on FLINT polynomials (``raw``): the coefficients of ``x_i^k`` are taken by
 evaluation at ``x_i = 0`` and exact division by ``x_i`` — C loops, no Python loop over terms — and a
 pseudo-remainder by a member of degree m is one Horner pass over the coefficients of the dividend,
-reducing ``x^m`` by the member (``m`` products per coefficient).
+reducing ``x^m`` by the member (``m`` products per coefficient); each member's coefficients and the
+factors of its initial are computed once (:class:`TriangularSet`). Single pseudo-remainders of FLINT
+polynomials: :func:`~symnum.polys.ring.prem_raw`.
 
 Examples
 --------
@@ -32,7 +34,7 @@ import math
 import flint
 from flint.utils.flint_exceptions import DomainError
 
-from .ring import PolyElement, PolyRing, RingError  # noqa: F401 (PolyRing: the doctests)
+from .ring import PolyElement, PolyRing, RingError, split_by_degree  # noqa: F401 (PolyRing: the doctests)
 
 __all__ = [
     "TriangularSet",
@@ -46,7 +48,7 @@ __all__ = [
     "pclass",
     "pdiv_raw",
     "prem",
-    "prem_raw",
+    "prem_by",
     "rank",
     "remainder",
     "split",
@@ -68,21 +70,14 @@ def class_raw(f, nvars):
 
 
 def coefficients_raw(f, i):
-    """``[f_0, …, f_D]``: the coefficients of ``x_i^k`` in `f` (D = degree in x_i; ``[f]`` if D ≤ 0).
-
-    Native FLINT: ``f_0 = f(x_i = 0)``, then ``(f − f_0) / x_i`` exactly, D times (no loop over terms).
-    """
+    """``[f_0, …, f_D]``: the coefficients of ``x_i^k`` in `f` (D = degree in x_i; ``[f]`` if D ≤ 0), the
+    zero ones included (:func:`~symnum.polys.ring.split_by_degree`: C passes, no loop over terms)."""
     d = f.degrees()[i] if not f.is_zero() else 0
     if d <= 0:
         return [f]
-    x = f.context().gen(i)
-    out = []
-    for _ in range(d):
-        c = f.subs({i: 0})
-        out.append(c)
-        f = (f - c) / x
-    out.append(f)
-    return out
+    parts = split_by_degree(f, i)
+    zero = f.context().from_dict({})
+    return [parts.get(k, zero) for k in range(d + 1)]
 
 
 def _from_coefficients(coeffs, x):
@@ -150,13 +145,6 @@ def prem_by(f, d):
     if m == 1:
         return acc[0]
     return _from_coefficients(acc, f.context().gen(d.i))
-
-
-def prem_raw(f, g, i):
-    """Pseudo-remainder of FLINT polynomials in variable `i` (SymPy's ``prem`` convention)."""
-    if g.is_zero():
-        raise ZeroDivisionError("pseudo-remainder by the zero polynomial")
-    return prem_by(f, _Divisor(g, i))
 
 
 def pdiv_raw(f, g, i):
@@ -289,7 +277,7 @@ def prem(f, g):
     i = main_index(g)
     if i < 0:
         return ring.zero
-    return ring._new(prem_raw(f.raw, g.raw, i))
+    return ring._new(prem_by(f.raw, _Divisor(g.raw, i)))
 
 
 def _same_ring(polys):

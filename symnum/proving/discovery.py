@@ -31,6 +31,7 @@ import sympy
 from symnum.algebra.brackets import BracketPolynomial
 from symnum.algebra.straighten import straighten
 from symnum.polys import triangular
+from symnum.polys.ring import prem_raw
 
 from .wu import to_ring
 
@@ -115,9 +116,9 @@ def coordinate_reducer(coordinates, chain, order):
         extra = sorted((e.free_symbols | {iota}) - set(order), key=str)  # u and i: lowest in the order
         R, polys = to_ring(extra + list(order), [e, iota**2 + 1, *chain])
         k = R.index(iota)
-        f, *members = (R._new(triangular.prem_raw(q.raw, polys[1].raw, k)) for q in polys[:1] + polys[2:])
+        f, *members = (R._new(prem_raw(q.raw, polys[1].raw, k)) for q in polys[:1] + polys[2:])
         r = triangular.remainder(f, [a for a in members if not a.is_zero()])
-        r = R._new(triangular.prem_raw(r.raw, polys[1].raw, k))  # i² = −1 in the remainder too
+        r = R._new(prem_raw(r.raw, polys[1].raw, k))  # i² = −1 in the remainder too
         return sympy.expand(r.to_sympy().xreplace({iota: sympy.I}))
 
     return reduce

@@ -29,7 +29,7 @@ Examples
 import sympy
 
 from symnum.polys import triangular
-from symnum.polys.ring import PolyElement, PolyRing, RingError
+from symnum.polys.ring import PolyElement, PolyRing, RingError, prem_raw
 
 from .proof import Deadline
 
@@ -86,7 +86,7 @@ def prem(f, g, x):
     f, g = sympy.sympify(f, strict=True), sympy.sympify(g, strict=True)  # safe: strict, SymPy objects only
     others = sorted((f.free_symbols | g.free_symbols) - {x}, key=str)
     R, (F, G) = to_ring(others + [x], [f, g])
-    return R._new(triangular.prem_raw(F.raw, G.raw, 0)).to_sympy()
+    return R._new(prem_raw(F.raw, G.raw, 0)).to_sympy()
 
 
 def rank(p, order):

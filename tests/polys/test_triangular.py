@@ -22,7 +22,6 @@ from symnum.polys.triangular import (
     pclass,
     pdiv_raw,
     prem,
-    prem_raw,
     remainder,
     split,
 )
@@ -86,7 +85,7 @@ def test_remainder_agrees_with_sympy_prem_chain(f, chain):
 def test_prem_agrees_with_sympy_and_the_ring_helper(f, g):
     expected = sympy.prem(f.to_sympy(), g.to_sympy(), Y) if f.degree(Y) >= g.degree(Y) else f.to_sympy()
     assert sympy.expand(prem(f, g).to_sympy() - expected) == 0
-    assert prem_raw(f.raw, g.raw, 0) == ring_prem_raw(f.raw, g.raw, 0)
+    assert prem(f, g).raw == ring_prem_raw(f.raw, g.raw, 0)  # the chains' Horner and the ring's loop
 
 
 @given(polys, members(1))
