@@ -138,7 +138,12 @@ def newton_polish(evaluator, roots, iterations=8, dps=None):
         new_res = np.linalg.norm(evaluator.values(trial), axis=1)
         ok = np.isfinite(new_res) & (new_res <= res)
         x[ok], res[ok] = trial[ok], new_res[ok]
-        step = np.where(ok, np.linalg.norm(dx, axis=1), step)
+        size = np.linalg.norm(dx, axis=1)
+        # a rejected step still measures convergence: at a root already accurate to rounding every step
+        # of size ~ε raises the residual a little, and the root is converged, not "step = inf" (found by
+        # tests/property/test_solve_system.py: exact roots of linear-then-quadratic systems were not
+        # certified)
+        step = np.where(ok, size, np.fmin(step, size))
         if np.all(~ok | (step <= 1e-15 * (1 + np.linalg.norm(x, axis=1)))):
             break
     return x, step
@@ -355,6 +360,13 @@ def _schur_quotient(polys, gens, sparse):
         raise SingularBlockError(f"D is singular ({exc}): the system has roots at infinity?") from None
     if not np.all(np.isfinite(sol)):
         raise SingularBlockError("D is numerically singular: the system has roots at infinity?")
+    # ‖D‖₁ ‖D⁻¹ e_j‖₁ ≤ cond₁(D) for the unit columns e_j of the right-hand side: a lower bound of the
+    # condition number at no cost. An exactly singular D (roots at infinity) rounds to a pivot of ~ε
+    # instead of 0, and its "M" then has spurious roots (found by tests/property/test_solve_system.py:
+    # dimension 6 returned for 3 affine roots)
+    cond = abs(d).sum(axis=0).max() * np.abs(sol).sum(axis=0).max() if sol.size else 0.0
+    if cond * np.finfo(float).eps * size > 1:
+        raise SingularBlockError(f"D is numerically singular (condition ≥ {cond:.1e}): roots at infinity?")
     mult = []
     for i in range(n):
         a = cblocks[i][:delta].toarray()
@@ -575,6 +587,9 @@ def _shift_quotient(null, rows, degrees, k, delta, n, d):
 # ---------------------------------------------------------------------------------------------------------
 # The solver.
 
+CONVERGED = 1e-8  # last Newton step, relative to 1 + |ζ|, for a root to be certified
+MAX_CONDITION = 1e12  # Jacobian condition number beyond which a simple root is not certified
+
 
 @dataclass
 class Solutions:
@@ -587,11 +602,16 @@ class Solutions:
     residuals : numpy.ndarray (k,)
         Relative backward error max_i |f_i(ζ)| / Σ_α |c_{i,α}| ρ^{|α|}, ρ = max(1, ‖ζ‖_∞).
     condition : numpy.ndarray (k,)
-        2-norm condition number of the Jacobian at the root (inf at a multiple root).
+        Condition number of the root for the backward error of :attr:`residuals`: a root of a system
+        perturbed by a relative backward error η moves by at most ≈ ``condition · η · ρ``
+        (ρ = max(1, ‖ζ‖_∞)); ``√n ‖(D⁻¹ J)⁻¹‖₂ / ρ`` with J the Jacobian and D the equations' scales
+        Σ_α |c_α| ρ^{|α|}, so that multiplying an equation by a constant does not change it. inf at a
+        multiple root.
     multiplicity : numpy.ndarray of int (k,)
         Multiplicity of each root in the quotient; they add up to :attr:`dimension`.
     certified : numpy.ndarray of bool (k,)
-        Simple root, residual ≤ tol, Newton converged and isolated from the other roots.
+        Simple root, residual ≤ tol, Newton converged and isolated from the other roots. Also
+        :attr:`mask` (the name every batched symnum result uses); :attr:`reason` says why a root is not.
     dimension : int
         dim A = number of roots counted with multiplicity (the quotient dimension).
     bezout : int
@@ -599,6 +619,10 @@ class Solutions:
     method : str
     roots_mp : numpy.ndarray of mpmath numbers or None
         The roots at `dps` digits when mpmath polishing was asked for.
+    steps : numpy.ndarray (k,) or None
+        Size of the last Newton step of each root (inf when not polished or a basin jump).
+    tol : float or None
+        The backward-error threshold of :attr:`certified`.
     """
 
     roots: np.ndarray
@@ -612,9 +636,51 @@ class Solutions:
     method: str
     roots_mp: object = None
     quotient: object = field(default=None, repr=False)
+    steps: np.ndarray = field(default=None, repr=False)
+    tol: float = None
 
     def __len__(self):
         return len(self.roots)
+
+    @property
+    def mask(self):
+        """True for a certified root (:attr:`certified`): the validity convention of symnum's results."""
+        return self.certified
+
+    @property
+    def reason(self):
+        """Why each root is not certified ("" where it is): multiplicity, residual, Newton, condition."""
+        out = []
+        for i in range(len(self)):
+            why = []
+            if self.multiplicity[i] > 1:
+                why.append(f"multiple root (multiplicity {int(self.multiplicity[i])})")
+            if self.tol is not None and not self.residuals[i] <= self.tol:
+                why.append(f"residual {self.residuals[i]:.2g} > tol {self.tol:.2g}")
+            if self.steps is not None and self.multiplicity[i] == 1:
+                scale = 1 + np.linalg.norm(self.roots[i])
+                if not self.steps[i] <= CONVERGED * scale:
+                    why.append(f"Newton did not converge (last step {self.steps[i]:.2g})")
+            if self.multiplicity[i] == 1 and not self.condition[i] < MAX_CONDITION:
+                why.append(f"ill-conditioned (Jacobian condition {self.condition[i]:.2g})")
+            near = self._cluster_size(i)
+            if near > 1:
+                why.append(
+                    f"{near} uncertified roots within 1e-2 of each other: a multiple root or a cluster?"
+                )
+            if not self.certified[i] and not why:
+                why.append("not certified")
+            out.append("; ".join(why))
+        return np.array(out if out else [], dtype=str)
+
+    def _cluster_size(self, i):
+        """Number of uncertified roots within 1e-2 (1 + |ζ_i|) of root ``i`` (itself included; 0 if it is
+        certified): the eigenvalues of an m-fold root spread by ≈ ε^{1/m}, often beyond the 1e-5 at which
+        they are merged into one root of multiplicity m."""
+        if self.certified[i]:
+            return 0
+        dist = np.abs(self.roots - self.roots[i]).max(axis=1)
+        return int(np.sum(~self.certified & (dist <= 1e-2 * (1 + np.abs(self.roots[i]).max()))))
 
     def real(self, tol=1e-8):
         """Mask of the real roots (all imaginary parts ≤ tol·(1 + |ζ|))."""
@@ -656,6 +722,9 @@ def _eliminate_linear(polys, gens):
 def _back_substitute(roots, reduced, subs, gens):
     values = {g: roots[:, i] for i, g in enumerate(reduced)}
     for var, expr in reversed(subs):
+        if not values:  # a linear system: the last variable eliminated is a constant
+            values[var] = np.full(len(roots), complex(_core.to_number(expr, "float")))
+            continue
         t = _core.terms([expr], list(values))[0]
         keys = list(values)
         out = np.zeros(len(roots), dtype=complex)
@@ -753,12 +822,66 @@ def solve_system(polys, gens, method="auto", *, rng=None, polish=True, dps=None,
         return _finish(roots, np.ones(1, int), t, gens, 1, polish, dps, tol, "linear", None, 1)
     if any(sp.Poly(q, *rgens).total_degree() == 0 for q in reduced):
         raise InconsistentSystemError("the system reduces to a nonzero constant")
-    q = quotient(reduced, rgens, method=method)
-    out = _solve_from_quotient(q, t, gens, reduced, rgens, subs, rng, polish, dps, tol, linear_form)
+    balanced, sigma = balance(reduced, rgens)
+    if linear_form is not None and not subs:
+        linear_form = np.asarray(linear_form, dtype=complex) * np.concatenate([[1.0], sigma])
+    q = quotient(balanced, rgens, method=method)
+    args = (t, gens, rgens, subs, rng, polish, dps, tol, linear_form, sigma)
+    out = _solve_from_quotient(q, *args)
     if method == "auto" and q.method == "macaulay" and not _verified(out, tol):
-        q = nullspace_quotient(reduced, rgens)
-        out = _solve_from_quotient(q, t, gens, reduced, rgens, subs, rng, polish, dps, tol, linear_form)
+        q = nullspace_quotient(balanced, rgens)
+        out = _solve_from_quotient(q, *args)
     return out
+
+
+def balance(polys, gens):
+    """Scale the unknowns and the equations by powers of two to even out the coefficients' magnitudes.
+
+    With ``x_j = σ_j x'_j`` and equation ``i`` times ``τ_i``, a term ``c x^α`` becomes
+    ``τ_i c σ^α x'^α``; the exponents ``log₂ σ_j``, ``log₂ τ_i`` minimise
+    ``Σ (log₂|c| + α·log₂ σ + log₂ τ_i)²`` (least squares, rounded to integers, so that rational
+    coefficients stay exact and float ones lose nothing). The roots of the original system are ``σ ζ'``.
+    When every exponent rounds to 0 the input is returned unchanged.
+    The Macaulay and null-space routes decide ranks on these coefficients: a system with coefficients
+    from 1e-24 to 1e36 (roots of size 1e4) had its roots lost without it (found by
+    tests/property/test_solve_system.py). Returns the scaled expressions and ``σ``.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> scaled, sigma = balance([x**2 - 10**8, x*y - 10**8], [x, y])
+    >>> sigma.tolist(), scaled
+    ([8192.0, 8192.0], [x**2/2 - 390625/524288, x*y/2 - 390625/524288])
+    """
+    gens = list(gens)
+    t = _core.terms(polys, gens)
+    rows = [m for p in t for m in p]
+    if not rows:
+        return polys, np.ones(len(gens))
+    logs = [_log2_abs(c) for p in t for c in p.values()]
+    eq = np.repeat(np.arange(len(t)), [len(p) for p in t])
+    a = np.zeros((len(rows), len(gens) + len(t)))
+    a[:, : len(gens)] = np.array(rows, dtype=float)
+    a[np.arange(len(rows)), len(gens) + eq] = 1.0
+    sol = np.linalg.lstsq(a, -np.array(logs), rcond=None)[0]
+    ks, kt = np.rint(sol[: len(gens)]).astype(int), np.rint(sol[len(gens) :]).astype(int)
+    if not ks.any() and not kt.any():
+        return polys, np.ones(len(gens))
+    change = {g: sp.Integer(2) ** int(k) * g for g, k in zip(gens, ks, strict=True) if k}
+    out = [
+        sp.expand((p.as_expr() if isinstance(p, sp.Poly) else p).xreplace(change) * sp.Integer(2) ** int(k))
+        for p, k in zip(polys, kt, strict=True)
+    ]
+    return out, 2.0 ** ks.astype(float)
+
+
+def _log2_abs(c):
+    """log₂ |c| of a sympy coefficient, exactly enough for balancing (rationals of any size)."""
+    import math
+
+    if isinstance(c, sp.Rational):
+        return math.log2(abs(int(c.p))) - math.log2(int(c.q))
+    return math.log2(max(abs(complex(c)), 1e-300))
 
 
 def _verified(sol, tol):
@@ -770,7 +893,7 @@ def _core_expr(t, gens):
     return [_core.to_sympy(c) * _core.monomial_expr(m, gens) for m, c in t.items()]
 
 
-def _solve_from_quotient(q, t, gens, reduced, rgens, subs, rng, polish, dps, tol, linear_form):
+def _solve_from_quotient(q, t, gens, rgens, subs, rng, polish, dps, tol, linear_form, sigma):
     rng = np.random.default_rng(rng)
     coeffs = None if linear_form is None else np.asarray(linear_form, dtype=complex)
     if coeffs is not None and len(subs):
@@ -778,7 +901,7 @@ def _solve_from_quotient(q, t, gens, reduced, rgens, subs, rng, polish, dps, tol
     raw, vals, _ = q.roots(rng, coeffs)
     if coeffs is not None and _collide(vals, raw):
         raw, vals, _ = q.roots(rng)  # random linear form when eigenvalues collide (spec §2.1 [R])
-    roots = _back_substitute(raw, rgens, subs, gens)
+    roots = _back_substitute(raw * sigma, rgens, subs, gens)  # the quotient's unknowns are x / σ
     mult = np.ones(len(roots), dtype=int)
     bezout = prod(_core.degree(p) for p in t) if len(t) == len(gens) else 0
     return _finish(roots, mult, t, gens, q.dimension, polish, dps, tol, q.method, q, bezout)
@@ -805,17 +928,27 @@ def _finish(roots, mult, t, gens, dimension, polish, dps, tol, method, q, bezout
         step = np.where(mult == 1, step_mp, step)
     with mpmath.workdps(dps or 15):
         residuals = ev.backward_error(roots_mp if roots_mp is not None else roots)
-    jac = ev.jacobian(roots)
-    cond = np.array([np.linalg.cond(j) if np.all(np.isfinite(j)) else np.inf for j in jac])
-    cond = np.where(mult > 1, np.inf, cond)
+    cond = np.where(mult > 1, np.inf, _root_condition(ev, roots))
     scale = 1 + np.linalg.norm(roots, axis=1)
-    certified = (mult == 1) & (residuals <= tol) & (step <= 1e-8 * scale) & (cond < 1e12)
+    certified = (mult == 1) & (residuals <= tol) & (step <= CONVERGED * scale) & (cond < MAX_CONDITION)
     if int(mult.sum()) != dimension:
         raise IllPosedError(
             f"{int(mult.sum())} roots with multiplicity, but the quotient has dimension {dimension}"
         )
     return Solutions(
-        roots, residuals, cond, mult, certified, tuple(gens), dimension, bezout, method, roots_mp, q
+        roots,
+        residuals,
+        cond,
+        mult,
+        certified,
+        tuple(gens),
+        dimension,
+        bezout,
+        method,
+        roots_mp,
+        q,
+        step,
+        tol,
     )
 
 
@@ -835,7 +968,7 @@ def _cluster(roots, mult, raw, step, ev):
     keep_roots, keep_mult, keep_raw, keep_step = [], [], [], []
     for g in groups:
         centre = roots[g].mean(axis=0)
-        singular = len(g) > 1 and np.linalg.cond(ev.jacobian(centre[None])[0]) > 1e6
+        singular = len(g) > 1 and _condition(ev, centre[None])[0] > 1e6
         if len(g) == 1 or singular:
             keep_roots.append(centre)
             keep_mult.append(int(mult[g].sum()))
@@ -847,6 +980,39 @@ def _cluster(roots, mult, raw, step, ev):
             keep_raw += list(raw[g])
             keep_step += [np.inf] * len(g)
     return np.array(keep_roots), np.array(keep_mult), np.array(keep_raw), np.array(keep_step)
+
+
+def _scaled_jacobian(ev, x):
+    """D⁻¹ J at the points ``x``: each equation divided by the scale of its backward error.
+
+    Found by tests/property/test_solve_system.py: with the raw Jacobian, an equation multiplied by 1e8
+    made well-separated simple roots look ill-conditioned (cond 6e13) and left them uncertified.
+    """
+    scale = np.abs(ev.scale(x)).astype(float)
+    return ev.jacobian(x) / np.maximum(scale, np.finfo(float).tiny)[:, :, None]
+
+
+def _condition(ev, x):
+    """2-norm condition numbers of D⁻¹ J at the points ``x`` (invariant to scaling an equation)."""
+    if len(x) == 0:
+        return np.zeros(0)
+    return np.array(
+        [np.linalg.cond(j) if np.all(np.isfinite(j)) else np.inf for j in _scaled_jacobian(ev, x)]
+    )
+
+
+def _root_condition(ev, x):
+    """``√n ‖(D⁻¹ J)⁻¹‖₂ / ρ``: relative forward error per unit of relative backward error (see Solutions)."""
+    if len(x) == 0:
+        return np.zeros(0)
+    rho = np.maximum(1.0, np.max(np.abs(x), axis=1).astype(float))
+    out = np.full(len(x), np.inf)
+    for i, j in enumerate(_scaled_jacobian(ev, x)):
+        if np.all(np.isfinite(j)):
+            sv = np.linalg.svd(j, compute_uv=False)
+            if sv[-1] > 0 and j.shape[0] >= j.shape[1]:
+                out[i] = np.sqrt(j.shape[1]) / sv[min(j.shape) - 1] / rho[i]
+    return out
 
 
 def eigen_roots(matrix, basis, gens):
