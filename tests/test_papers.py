@@ -4,6 +4,7 @@ Run through the installed `symnum` entry point, as the README's main-job command
 """
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -29,7 +30,9 @@ def test_every_expected_file_is_valid():
 def test_symnum_reproduce_all_quick(tmp_path):
     report = tmp_path / "report.json"
     cmd = [*symnum_command(), "reproduce", "--all", "--quick", "--json", str(report)]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    # one BLAS thread per process: the items' matrices are small, and on a shared machine threads contend
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
     assert done.returncode == 0, done.stdout + done.stderr
     items = json.loads(report.read_text())["items"]
     assert items, "no item is registered"

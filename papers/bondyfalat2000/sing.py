@@ -2,7 +2,9 @@
 
 The over-determined system (p, p_x, p_x + p_y) (Prop. 9 matrix, ν = 19, 210 × 210, rank 189), after the
 scaling x = 4X, y = 4Y (spec §2.7 [C]); inverse iteration (Alg. 4) with f_0 = x − 4 finds the singular point
-whose x is closest to 4; the eigenvalues of M_{x−4} give all 21 (compared with the closed form).
+whose x is closest to 4; the eigenvectors of M_{x−4}ᵀ (Alg. 1, :func:`symnum.polys.eigen_roots`) give all 21
+points, x and y, on the float path, compared with the closed form of the spec (§2.7 [C], itself checked
+here through :func:`symnum.polys.systems.sing_points`). The thesis prints no coordinates, only the curve p.
 """
 
 import numpy as np
@@ -25,18 +27,22 @@ def scaled_quotient():
 def compute(ctx):
     q = scaled_quotient()
     res = polys.inverse_power(q, rng=ctx.seed, tol=1e-4)
-    xs = np.sort(4 * (np.linalg.eigvals(q.matrix) + 1))  # eigenvalues X − 1 of M_{X−1}, x = 4X
+    _, _, roots = polys.eigen_roots(q.matrix, q.basis, systems.sing()[1])
+    points = 4 * roots[np.argsort(roots[:, 0].real)]  # x = 4X, y = 4Y
     closed = systems.sing_points()
+    closed = closed[np.argsort(closed[:, 0])]
     return {
         "N": q.square.shape[0],
         "rank": q.rank,
         "D": q.delta,
-        "points": len(xs),
-        "all_real": bool(np.all(np.abs(xs.imag) < 1e-6)),
-        "x_coordinates": xs.real.tolist(),
-        "closest_to_4": (4 * res.root.real).tolist(),
+        "points": len(points),
+        "all_real": bool(np.all(np.abs(points.imag) < 1e-6)),
+        "x_coordinates": points[:, 0].real,
+        "y_coordinates": points[:, 1].real,
+        "closest_to_4": 4 * res.root.real,
         "iterations": res.iterations,
-        "closed_form_x": closed[:, 0].tolist(),
+        "closed_form_x": closed[:, 0],
+        "closed_form_y": closed[:, 1],
     }
 
 

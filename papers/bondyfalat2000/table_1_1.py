@@ -2,16 +2,17 @@
 
 The thesis does not give its systems' coefficients, only their families (spec §2.7): sXYZ… are few-monomial
 systems of degrees X, Y, Z…, sq4..sq6 intersections of quadrics; we draw look-alike instances
-(:func:`symnum.polys.systems.table_system`). N and D follow from the degrees and are exact; the nonzeros of S
-and the iteration count k are statistical (k: median over 9 instance seeds, 5 with ``--quick``, compared
-with the printed k within a factor 10); times are printed beside the thesis's (Dec Alpha, C++) only,
-``benchmarks/polys.py`` compares them. Our k for the sXYZ rows is 2–6× the printed 6–8: a random linear f_0
-typically gives |λ_1/λ_2| ≈ 0.7, the printed k would need ≈ 0.3 (the thesis does not say how f_0 was chosen).
-The printed N = 364 of s455 contradicts D = 100 (spec §8 erratum 10, ERRATA.md): we report ours (455).
+(:func:`symnum.polys.systems.table_system`), one per seed, 12 seeds (also with ``--quick``: the bands must
+not change with the mode). N and D follow from the degrees and are exact. The nonzeros of S and the
+iteration count k depend on the unknown instance: the printed value (one instance) is held to the 95 %
+prediction band of our 12 instances (k on a log scale). The roots Alg. 4 returns are checked on the float
+path: their median relative backward error in the original polynomials stays below the printed ε = 10⁻⁴.
+Times are
+printed beside the thesis's (Dec Alpha, C++) only, never compared; ``benchmarks/polys.py`` times them.
+The printed N = 364 of s455 contradicts D = 100 (spec §8 erratum 10, ERRATA.md): ours is 455.
 """
 
 import time
-from math import comb
 
 import numpy as np
 import pandas as pd
@@ -19,7 +20,7 @@ import sympy as sp
 
 from symnum import polys
 from symnum.polys import systems
-from symnum.reproduce import item
+from symnum.reproduce import Repetitions, item
 
 PRINTED = {  # N, nonzeros, D, n, k, T (s): Table 1.1 as printed
     "s44": (36, 138, 16, 2, 7, 0.050),
@@ -39,6 +40,7 @@ PRINTED = {  # N, nonzeros, D, n, k, T (s): Table 1.1 as printed
 #: near-tie in modulus of the two smallest |f_0(ζ)|: sq4 and sq5 with seed 0 have 0.991 and 0.988, hence
 #: ~10³ iterations), so k is a median over several instances and the cap is far above the printed k.
 MAXITER = 5000
+SEEDS = 12
 
 
 def build_row(name, seed=0):
@@ -59,6 +61,20 @@ def build_row(name, seed=0):
     return polys.macaulay_matrix(system, gens, f0=f0, format="sparse")
 
 
+def backward_error(system, gens, root):
+    """max_i |f_i(ζ)| / Σ_α |c_{i,α}| ρ^{|α|}, ρ = max(1, ‖ζ‖_∞): the relative backward error of
+    :class:`symnum.polys.Solutions`, evaluated here on the original polynomials (not the matrix)."""
+    root = np.asarray(root, dtype=complex)
+    rho = max(1.0, float(np.abs(root).max()))
+    worst = 0.0
+    for f in system:
+        terms = sp.Poly(f, *gens).terms()
+        value = sum(complex(c) * np.prod(root ** np.array(e)) for e, c in terms)
+        scale = sum(abs(complex(c)) * rho ** sum(e) for e, c in terms)
+        worst = max(worst, abs(value) / scale)
+    return worst
+
+
 def run_row(name, seed=0):
     """Build the matrix of one instance and run Alg. 4 to ε = 1e-4; returns the row's figures (T: both)."""
     start = time.perf_counter()
@@ -70,6 +86,10 @@ def run_row(name, seed=0):
     res = polys.inverse_power(mat, rng=seed, tol=1e-4, maxiter=MAXITER, solver="block")
     seconds = time.perf_counter() - start
     return {
+        # sing's matrix is built in the coordinates x = 4X (spec §2.7 [C])
+        "backward_error": backward_error(
+            *systems.table_system(name, rng=seed), res.root * (4 if name == "sing" else 1)
+        ),
         "N": size,
         "nonzeros": nnz,
         "D": dim,
@@ -87,7 +107,8 @@ def run_row(name, seed=0):
 )
 def compute(ctx):
     rows, out = [], {}
-    seeds = [ctx.seed + j for j in range(ctx.repeats(9, 5))]
+    seeds = [ctx.seed + j for j in range(SEEDS)]
+    errors, converged = [], True
     for name, printed in PRINTED.items():
         runs = [run_row(name, s) for s in seeds]
         ours, ks = runs[0], [r["k"] for r in runs]
@@ -105,16 +126,21 @@ def compute(ctx):
                 "k range": f"{min(ks)}-{max(ks)}",
                 "k thesis": printed[4],
                 "converged": f"{sum(r['converged'] for r in runs)}/{len(runs)}",
+                "max backward error": f"{max(r['backward_error'] for r in runs):.2e}",
                 "T (s, median)": round(float(np.median([r["T"] for r in runs])), 3),
                 "T thesis (s)": printed[5],
                 "note": "printed N = 364 contradicts D = 100 (ERRATA.md)" if name == "s455" else "",
             }
         )
-        for key in ("N", "D", "nonzeros"):
+        for key in ("N", "D"):
             out[f"{key}_{name}"] = ours[key]
-        out[f"k_{name}"] = float(np.median(ks))
-    # s455: the printed N is not C(nu + 3, 3) for the degrees (4, 5, 5) that give D = 100.
-    out["s455_printed_N_consistent"] = comb(sum(d - 1 for d in (4, 5, 5)) + 1 + 3, 3) == PRINTED["s455"][0]
+        out[f"nonzeros_{name}"] = Repetitions([r["nonzeros"] for r in runs])
+        out[f"k_{name}"] = Repetitions(ks)
+        errors += [r["backward_error"] for r in runs]
+        converged &= all(r["converged"] for r in runs)
+    # the typical root: the slowest instances (|λ_1/λ_2| ≈ 0.99) stop with an error above their last step
+    out["root_backward_error"] = float(np.median(errors))
+    out["converged"] = bool(converged)
     ctx.write_table(pd.DataFrame(rows))
     return out
 

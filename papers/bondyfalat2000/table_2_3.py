@@ -55,8 +55,10 @@ def compute(ctx):
         pd.DataFrame(rows, columns=["start", "method", "SumSqr", "alpha_u", "alpha_v", "theta", "u0", "v0"])
     )
     cam = camera.intrinsics_from_K(sol.K)
+    # Table 2.3's footnote prints K (camera.THESIS_K); decoded here, by symnum, into the printed row
+    printed_K = camera.intrinsics_from_K(camera.K_from_vector(camera.THESIS_K))
     return {
-        "theoretical": list(camera.THESIS_INTRINSICS),
+        "theoretical": np.array(printed_K.as_tuple(), dtype=float),
         "optimiser_fails_from_every_start": bool(all(fails)),
         "matrix_method_recovers_K": bool(np.abs(sol.K / truth - 1).max() < 1e-4),
         "matrix_method_intrinsics": np.array(cam.as_tuple(), dtype=float),

@@ -3,32 +3,32 @@ of the 8 vertices of a rectangular parallelepiped by Algorithm 7 — linear esti
 (r₂), and r₃ the residual of the best box with the camera fixed at the true values.
 
 The thesis's random box is not given: each task draws its own box (:func:`random_box`, image ≈ 110 px wide,
-the thesis's "coordinates of the order of 100 pixels") with the true camera of the σ = 0 row, so the
-comparison is statistical (medians over seeded repetitions): exact at σ = 0, r₂ ≤ r₁ and r₂ ≤ r₃ in every
-trial, r₂ growing as σ² (16 pixel coordinates − 11 parameters: r₂ ≈ σ² χ²₅), the residuals and the relative
-focal error of the same order as the printed ones at σ ≥ 0.01. Below σ = 0.01 the thesis's single box is
-about ten times more sensitive in f than our median box (see the table); that is not checked.
+the thesis's "coordinates of the order of 100 pixels") with the true camera of the σ = 0 row. The σ = 0 row
+is exact; every other printed row (one box, one noise draw) is held to the 95 % prediction band of our
+``REPEATS`` seeded boxes (also with ``--quick``), the residuals on a log scale; r₂ ≤ r₁ and r₂ ≤ r₃ in every
+trial, and the log-log slope of r₂ against σ (r₂ ≈ σ² χ²₅: 16 pixel coordinates − 11 parameters) per box
+against the printed rows' slope.
 """
 
 import numpy as np
 
-from symnum.reproduce import item
+from symnum.reproduce import Repetitions, item
 from symnum.vision import camera, parallelepiped
 
 SIGMAS = [0.0, 1e-4, 5e-4, 1e-3, 5e-3, 0.01, 0.05, 0.1, 0.5]
 COLUMNS = ["f_linear", "u0_linear", "v0_linear", "r1", "f", "u0", "v0", "r2", "r3"]
+REPEATS = 20
+SLOPE_SIGMAS = [5e-3, 0.01, 0.05, 0.1, 0.5]  # where the printed r2 is not .0000
 
 
 @item("bondyfalat2000:table-4.1", kind="statistical", title="Table 4.1: calibration from a box's 8 vertices")
 def compute(ctx):
-    frame = ctx.sweep(parallelepiped.box_trial, {"sigma": SIGMAS}, repeats=ctx.repeats(20, 6))
+    frame = ctx.sweep(parallelepiped.box_trial, {"sigma": SIGMAS}, repeats=REPEATS)
     ok = frame["valid"].eq(True)  # a trial that raised has NaN here: not valid
     valid = frame[ok]
     med = valid.groupby("sigma").median(numeric_only=True)
     med["valid_fraction"] = ok.groupby(frame["sigma"]).mean()
     ctx.write_table(_formatted(med[COLUMNS + ["err_f_linear", "err_f", "std_f", "valid_fraction"]]))
-    noisy = med.loc[[s for s in SIGMAS if s >= 5e-3]]
-    slope = np.polyfit(np.log(noisy.index), np.log(noisy["r2"]), 1)[0]
     zero = med.loc[0.0]
     out = {
         "sigma_0_linear": [zero["f_linear"], zero["u0_linear"], zero["v0_linear"]],
@@ -37,18 +37,28 @@ def compute(ctx):
         # a relative slack of 1e-9: at σ = 0 both are rounding noise
         "r2_at_most_r1": bool((valid["r2"] <= valid["r1"] * (1 + 1e-9) + 1e-20).all()),
         "r2_at_most_r3": bool((valid["r2"] <= valid["r3"] * (1 + 1e-9) + 1e-20).all()),
-        "r2_growth_slope": float(slope),
+        "r2_growth_slope": Repetitions(_slopes(frame)),
         "valid_up_to_0.1": bool(ok[frame["sigma"] <= 0.1].all()),
         "no_errors": bool((frame["error"].fillna("") == "").all()),
     }
-    for s in (0.05, 0.1, 0.5):
-        out[f"r2_{s:g}"], out[f"r3_{s:g}"] = float(med.loc[s, "r2"]), float(med.loc[s, "r3"])
-    for s in (0.05, 0.1):
-        out[f"r1_{s:g}"] = float(med.loc[s, "r1"])
-    for s in (0.01, 0.05, 0.1, 0.5):
-        out[f"err_f_{s:g}"] = float(med.loc[s, "err_f"])
+    for s in SIGMAS[1:]:
+        runs = valid[valid["sigma"] == s]  # a box without a real camera prints no row
+        out[f"sigma_{s:g}_linear"] = Repetitions(runs[["f_linear", "u0_linear", "v0_linear"]].to_numpy(float))
+        out[f"sigma_{s:g}_nonlinear"] = Repetitions(runs[["f", "u0", "v0"]].to_numpy(float))
+        out[f"sigma_{s:g}_residuals"] = Repetitions(runs[["r1", "r2", "r3"]].to_numpy(float))
     figure(ctx, med)
     return out
+
+
+def _slopes(frame):
+    """Per repetition index, the log-log slope of r2 against σ over SLOPE_SIGMAS (each (σ, repetition) task
+    draws its own box, so a slope spans several boxes where the thesis's spans one: a wider band)."""
+    noisy = frame[frame["sigma"].isin(SLOPE_SIGMAS) & frame["valid"].eq(True)]
+    by_rep = noisy.pivot_table(index="repeat", columns="sigma", values="r2").dropna()
+    x = np.log(SLOPE_SIGMAS)
+    return [
+        float(np.polyfit(x, np.log(row[SLOPE_SIGMAS].to_numpy(float)), 1)[0]) for _, row in by_rep.iterrows()
+    ]
 
 
 def figure(ctx, med):

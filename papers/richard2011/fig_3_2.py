@@ -1,11 +1,13 @@
 """Richard 2011 ch. 3 §4, Fig. 3.2: for n = 4, 6, 8 and p = 2, 3 (and n = 4, p = 4), the smallest β
-minimising the GA error, the minimiser of the degree-2 fit and the associated error. Statistical: the
-errors are compared by order of magnitude, the β values by their trend (spec §9.3, §9.5)."""
+minimising the GA error, the minimiser of the degree-2 fit and the associated error. Statistical: each
+associated error (a mean over the rotations) is held to the 95 % confidence band of our mean, the β values
+to our β grid's resolution, and the trend (the optimum decreasing with the precision) is checked; the
+generator and noise model are under-specified (spec §9.1, §9.5), our optima differ (ERRATA.md)."""
 
 import numpy as np
 import pandas as pd
 
-from symnum.reproduce import item
+from symnum.reproduce import Repetitions, item
 from symnum.rotations.experiments import beta_cell_task, beta_optimum
 
 ROWS = [(4, 2), (4, 3), (4, 4), (6, 2), (6, 3), (8, 2), (8, 3)]
@@ -22,13 +24,17 @@ def compute(ctx):
         n, p = r.cell
         curve = np.array([getattr(r, f"beta_{b:g}") for b in BETAS])
         best, fitted, err = beta_optimum(BETAS, curve)
-        table.append({"n": n, "precision": 10.0**-p, "beta_best": best, "beta_fit": fitted, "error": err})
+        std = getattr(r, f"beta_{best:g}_std")
+        table.append(
+            {"n": n, "precision": 10.0**-p, "beta_best": best, "beta_fit": fitted, "error": err, "std": std}
+        )
     table = pd.DataFrame(table)
     ctx.write_table(table)
     by = {(int(t.n), round(-np.log10(t.precision))): t for t in table.itertuples()}
     return {
-        "errors": [float(by[k].error) for k in ROWS],
-        "beta_best_n4": [float(by[(4, p)].beta_best) for p in (2, 3, 4)],
+        "errors": Repetitions.from_summary([by[k].error for k in ROWS], [by[k].std for k in ROWS], count),
+        "beta_best": [float(by[k].beta_best) for k in ROWS],
+        "beta_fit": [float(by[k].beta_fit) for k in ROWS],
         "beta_best_decreases_with_precision": bool(
             all(by[(n, 2)].beta_best >= by[(n, 3)].beta_best for n in (4, 6, 8))
             and by[(4, 3)].beta_best >= by[(4, 4)].beta_best

@@ -1,5 +1,6 @@
 """Richard 2011 ch. 3 §4, Fig. 3.4: the Fig. 3.3 errors against n, one panel per precision, with fitted
-lines for both algorithms. Statistical: checks that the fitted slopes are positive (error grows with n)."""
+lines for both algorithms. The figure prints no number (its points are Fig. 3.3's, compared there):
+the fitted slopes are positive (the error grows with n, linearly for p = 2..4)."""
 
 import numpy as np
 
@@ -33,11 +34,7 @@ def compute(ctx):
         ax.legend()
     ctx.save_figure(fig)
     positive = all(slopes[f"{m}_p{p}"] > 0 for m in ("ga", "schur") for p in (2, 3, 4))
-    return {
-        "slopes_positive_p2_to_p4": positive,
-        "ga_slope_p3": slopes["ga_p3"],
-        "schur_slope_p3": slopes["schur_p3"],
-    }
+    return {"slopes_positive_p2_to_p4": positive}
 
 
 if __name__ == "__main__":

@@ -35,6 +35,7 @@ def compute(ctx):
         studies["Heun, alpha=beta^2"],
         studies["Heun, alpha=beta"],
     )
+    euler2, heun3 = studies["Euler, alpha=beta^2"], studies["Heun, alpha=beta^3"]
     bounds = [error_bound(1, b, b) for b in BETAS]
     return {
         "euler_order": euler["order"],
@@ -43,10 +44,16 @@ def compute(ctx):
         "euler_scaled_max": max(euler["scaled"]),
         "heun_beta2_order": heun2["order"],
         "heun_beta2_errors": heun2["error"],
-        "heun_beta2_scaled": heun2["scaled"],
+        "heun_beta2_scaled_min": min(heun2["scaled"]),
+        "heun_beta2_scaled_max": max(heun2["scaled"]),
         "heun_beta_order": heun1["order"],
-        "euler_pure_limit": studies["Euler, alpha=beta^2"]["scaled"][-1],
-        "heun_pure_limit": studies["Heun, alpha=beta^3"]["scaled"][-1],
+        "heun_beta_errors": heun1["error"],
+        "heun_beta_scaled_min": min(heun1["scaled"]),
+        "heun_beta_scaled_max": max(heun1["scaled"]),
+        "euler_beta2_errors": euler2["error"],
+        "heun_beta3_errors": heun3["error"],
+        "euler_pure_limit": euler2["scaled"][-1],
+        "heun_pure_limit": heun3["scaled"][-1],
         "bound_421": bounds,
         "bound_holds": all(e <= b for e, b in zip(euler["error"], bounds, strict=True)),
         "order_2_excludes_connectivity": not any(initial_arc_condition(1, b * b, b, "heun") for b in BETAS),

@@ -2,13 +2,17 @@
 quasi-isoclinic and 6D decompositions by Algorithms 3 and 4, the Frobenius pair, the point cloud.
 
 Planes are compared up to orientation: each computed plane is turned to the printed orientation
-(``(P, θ) ~ (−P, −θ)``) before its coefficients and angle are compared.
+(``(P, θ) ~ (−P, −θ)``) before its coefficients and angle are compared. Every number comes from symnum's
+own functions (``decompose``, ``svd_angles``, ``Rotation3D``, ``plane_rotation``, the rotor algebra), never
+from a copy of a formula here; the two 3D rotations by an angle other than π that the thesis prints (the
+rotor example of ch. 1 §1.2.3 and Aragón's composition, ch. 1 §2.1) fix the direction of rotation.
 """
 
 import numpy as np
 
-from symnum.reproduce import item
-from symnum.rotations import decompose, lqi, svd_angles
+from symnum.algebra import Algebra
+from symnum.reproduce import Repetitions, item
+from symnum.rotations import Rotation3D, decompose, lqi, plane_rotation, svd_angles
 from symnum.rotations import examples as ex
 from symnum.rotations.baselines import aragon
 from symnum.rotations.bisector import angular_length
@@ -105,7 +109,9 @@ def decomposition_checks():
     planes, angles = aligned(_schur(ex.Y4), PRINTED_PLANES["4d_schur"])
     out |= {"4d_schur_planes": planes, "4d_schur_angles": angles}
     s = np.linalg.svd(ex.Y4_P1 - np.eye(4), compute_uv=False)
-    out |= {"4d_p1_singular_values": s, "4d_p1_svd_angles": np.degrees(2 * np.arcsin(s / 2))}
+    # svd_angles averages each singular pair; the thesis prints one angle per singular value here (§8.8),
+    # so each value is given as its own pair
+    out |= {"4d_p1_singular_values": s, "4d_p1_svd_angles": svd_angles(np.repeat(s, 2), len(s))}
     out |= {"iso_cqi_beta15": _lqi_lengths(ex.Y4_ISO, 15.0), "iso_cqi_beta2": _lqi_lengths(ex.Y4_ISO, 2.0)}
     planes, angles = aligned(_ga(ex.Y4_ISO), PRINTED_PLANES["iso_ga"])
     out |= {"iso_ga_planes": planes, "iso_ga_angles": angles}
@@ -127,8 +133,27 @@ def six_d_checks(ctx):
     vectors = positive_unit_vectors(6, 500, np.random.default_rng(ctx.seed))
     for name, d in (("schur", ds), ("ga", dg)):
         out[f"6d_{name}_error_v"] = float(np.linalg.norm(ex.A6 @ ex.V6 - d.reconstruct() @ ex.V6))
-        out[f"6d_{name}_mean_error"] = float(criterion_2(ex.A6, d, vectors))
+        # criterion 2 per vector: the printed mean over 500 random vectors is held to our mean's band
+        per_vector = np.array([criterion_2(ex.A6, d, vectors[:, [k]]) for k in range(vectors.shape[1])])
+        out[f"6d_{name}_mean_error"] = Repetitions(per_vector.ravel())
     return out
+
+
+def three_d_rotation_checks():
+    """The printed 3D rotations by angles other than π (they fix the direction of rotation)."""
+    c, s = np.cos(np.pi / 6), np.sin(np.pi / 6)
+    rotor = Algebra(3).multivector({"e": c, "e13": -s})  # R = cos(π/6) − sin(π/6) e1∧e3 (ch. 1 §1.2.3)
+    by_rotor = Rotation3D.from_rotor(rotor)
+    e1, e3 = np.eye(3)[0], np.eye(3)[2]
+    aragon = Rotation3D.from_axis_angle([0, 1, 0], np.pi / 6) * Rotation3D.from_axis_angle(
+        [1, 0, 0], np.pi / 4
+    )
+    return {
+        "rotor_example_e3": by_rotor.apply(e3),
+        "rotor_example_matrix": by_rotor.as_matrix(),
+        "plane_rotation_example_matrix": plane_rotation(e1, e3, np.pi / 3),
+        "aragon_rotation_images": aragon.as_matrix().T,  # rows y1, y2, y3: the images of e1, e2, e3
+    }
 
 
 def other_checks():
@@ -159,6 +184,7 @@ def other_checks():
 def compute(ctx):
     out = {"quaternion_rotation": _quaternion()}
     out |= aragon_checks() | lemma_1_checks() | decomposition_checks() | six_d_checks(ctx) | other_checks()
+    out |= three_d_rotation_checks()
     return out
 
 

@@ -3,10 +3,13 @@
 Each table or figure of a thesis is one item (``bondyfalat2000:table-2.1``), defined by a small script in
 ``papers/<thesis>/`` with :func:`item`; its printed values live in ``papers/<thesis>/expected.toml`` and
 are compared with what the item computes (:func:`run`, or ``symnum reproduce`` on the command line).
+The comparison is the harness's alone: an item's code never sees the printed values
+(:mod:`~symnum.reproduce.guard`), and any failed check, whatever the item's kind, fails the run.
 """
 
-from symnum.reproduce.compare import CheckResult, compare
+from symnum.reproduce.compare import CheckResult, Repetitions, compare
 from symnum.reproduce.expected import Check, ExpectedFileError, ItemValues, load_expected
+from symnum.reproduce.guard import ExpectedAccessError, no_expected_values
 from symnum.reproduce.registry import (
     KINDS,
     Item,
@@ -27,10 +30,12 @@ __all__ = [
     "Check",
     "CheckResult",
     "Context",
+    "ExpectedAccessError",
     "ExpectedFileError",
     "Item",
     "ItemReport",
     "ItemValues",
+    "Repetitions",
     "Report",
     "UnknownItemError",
     "broken_scripts",
@@ -41,6 +46,7 @@ __all__ = [
     "item",
     "items",
     "load_expected",
+    "no_expected_values",
     "run",
     "run_item",
     "select",

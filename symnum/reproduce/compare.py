@@ -1,4 +1,10 @@
-"""Comparison of a computed value with a printed one (one row of the reproduction report)."""
+"""Comparison of a computed value with a printed one (one row of the reproduction report).
+
+A check ends in one of three states: ``pass`` (ours agrees with the printed value), ``known`` (it differs,
+as ``expected_difference`` says it does, and agrees with the ``corrected`` value when one is given) or
+``fail``. A check marked ``expected_difference`` that agrees with the printed value fails too: the mark is
+stale, and a mark that can never be wrong would hide the next regression.
+"""
 
 import math
 from dataclasses import dataclass
@@ -6,10 +12,96 @@ from fractions import Fraction
 
 import numpy as np
 
+STATUSES = ("pass", "known", "fail")
+
+
+class Repetitions:
+    """The values of one quantity over seeded repetitions of an experiment; the harness turns their spread
+    into the band a ``compare = "band"`` check holds the printed value to.
+
+    Parameters
+    ----------
+    values : array_like, shape ``(n,) + shape``
+        One row per repetition.
+
+    Examples
+    --------
+    >>> reps = Repetitions([1.0, 1.2, 0.9, 1.1, 1.0])
+    >>> reps.n, round(float(reps.center()), 3)
+    (5, 1.04)
+    >>> [round(float(v), 3) for v in reps.band("mean", 0.95)]
+    [0.898, 1.182]
+
+    A mean and a standard deviation over ``n`` trials (too many to keep) band the same way:
+
+    >>> [round(float(v), 3) for v in Repetitions.from_summary(1.04, 0.114, 5).band("mean", 0.95)]
+    [0.898, 1.182]
+    """
+
+    def __init__(self, values):
+        values = np.asarray(values, dtype=float)
+        if values.ndim == 0 or len(values) < 2:
+            raise ValueError(f"Repetitions: need at least 2 repetitions, got shape {values.shape}")
+        self.values = values
+        self.n = len(values)
+        self._summary = None
+
+    @classmethod
+    def from_summary(cls, mean, std, n):
+        """From the mean and standard deviation (ddof = 1) of `n` repetitions (linear scale only)."""
+        if n < 2:
+            raise ValueError(f"Repetitions.from_summary: need n >= 2, got {n}")
+        out = cls.__new__(cls)
+        out.values = np.asarray(mean, dtype=float)[None]  # one row standing for the mean, for shapes
+        out.n = int(n)
+        out._summary = (np.asarray(mean, dtype=float), np.asarray(std, dtype=float))
+        return out
+
+    def _stats(self, scale):
+        if self._summary is not None:
+            if scale != "linear":
+                raise ValueError("a band from a summary (mean, std) is on a linear scale only")
+            return self._summary
+        x = _to(scale, self.values)
+        return np.mean(x, axis=0), np.std(x, axis=0, ddof=1)
+
+    def center(self, scale="linear"):
+        """The mean (``scale="log"``: the geometric mean)."""
+        return _from(scale, self._stats(scale)[0])
+
+    def band(self, kind, level, scale="linear"):
+        """``(low, high)``: Student-t band of the mean (``kind="mean"``) or for one more realisation
+        (``kind="single"``), at confidence `level` per element, on a linear or log axis."""
+        from scipy.stats import t
+
+        mean, std = self._stats(scale)
+        spread = std / np.sqrt(self.n) if kind == "mean" else std * np.sqrt(1 + 1 / self.n)
+        half = t.ppf((1 + level) / 2, self.n - 1) * spread
+        return _from(scale, mean - half), _from(scale, mean + half)
+
+    def __repr__(self):
+        return f"Repetitions(n={self.n}, center={self.center()!r})"
+
+
+def _to(scale, x):
+    if scale == "log":
+        if np.any(x <= 0):
+            raise ValueError("a log-scale band needs positive repetitions")
+        return np.log(x)
+    return x
+
+
+def _from(scale, x):
+    return np.exp(x) if scale == "log" else x
+
 
 @dataclass(frozen=True)
 class CheckResult:
-    """Outcome of one check: printed value, ours, their difference, the tolerance and the verdict."""
+    """Outcome of one check: printed value, ours, their difference, the tolerance and its origin, the status.
+
+    ``passed`` is False only for ``status == "fail"``; ``known`` (a documented difference) does not fail the
+    run but is listed in the report's summary with its reason.
+    """
 
     name: str
     expected: object
@@ -18,6 +110,15 @@ class CheckResult:
     tolerance: str
     passed: bool
     message: str = ""
+    status: str = ""
+    origin: str = ""
+    expected_difference: str = ""
+    corrected: object = None
+    repetitions: int = None
+
+    def __post_init__(self):
+        if not self.status:
+            object.__setattr__(self, "status", "pass" if self.passed else "fail")
 
     def as_dict(self):
         """JSON-ready form (numbers as floats or ints, arrays as lists)."""
@@ -27,7 +128,12 @@ class CheckResult:
             "got": plain(self.got),
             "difference": plain(self.difference),
             "tolerance": self.tolerance,
+            "origin": self.origin,
             "passed": self.passed,
+            "status": self.status,
+            "expected_difference": self.expected_difference,
+            "corrected": self.corrected,
+            "repetitions": self.repetitions,
             "message": self.message,
         }
 
@@ -43,6 +149,8 @@ def plain(value):
     """
     if isinstance(value, (bool, str, type(None))):
         return value
+    if isinstance(value, Repetitions):
+        return plain(value.center())
     if isinstance(value, (list, tuple)):
         return [plain(v) for v in value]
     if isinstance(value, np.ndarray):
@@ -70,51 +178,142 @@ def compare(check, got):
     Examples
     --------
     >>> from symnum.reproduce.expected import Check
-    >>> compare(Check("x", [1.0, 2.0], tolerance=1e-3), [1.0004, 2.0]).passed
-    True
+    >>> compare(Check("x", [1.0, 2.0], tolerance=1e-3), [1.0004, 2.0]).status
+    'pass'
+    >>> compare(Check("x", 364, compare="equal", expected_difference="erratum", corrected=455), 455).status
+    'known'
     """
+    reps = got.n if isinstance(got, Repetitions) else None
+    agrees, diff, tol, message = _agreement(check, check.expected, got)
+    if check.baseline_check is not None:
+        message = f"as the change from {check.baseline}" + (f"; {message}" if message else "")
+    status = "pass" if agrees else "fail"
+    if check.expected_difference:
+        status, message = _known(check, got, agrees, message)
+    return CheckResult(
+        check.name,
+        check.expected,
+        got,
+        diff,
+        tol,
+        status != "fail",
+        message,
+        status,
+        check.origin,
+        check.expected_difference,
+        check.corrected,
+        reps,
+    )
+
+
+def _known(check, got, agrees, message):
+    """A marked difference: it must still differ, and match the corrected value when there is one."""
+    if agrees:
+        return "fail", "agrees with the printed value: the expected_difference mark is stale (remove it)"
+    if check.corrected is None:
+        return "known", message
+    ok, diff, tol, why = _agreement(check, check.corrected, got)
+    if ok:
+        return "known", message
+    return "fail", f"differs from the corrected value {plain(check.corrected)} by {plain(diff)} ({tol}){why}"
+
+
+def _agreement(check, printed, got):
+    """``(agrees, difference, tolerance text, message)`` of ours against one printed value."""
     if check.compare == "equal":
-        passed = _exact(got) == _exact(check.expected)
-        return CheckResult(check.name, check.expected, got, None, "exact", bool(passed))
+        return _exact(got) == _exact(printed), None, "exact", ""
+    if check.compare == "band":
+        if not isinstance(got, Repetitions):
+            return False, None, "-", f"compare 'band' needs Repetitions, got {type(got).__name__}"
+    elif isinstance(got, Repetitions):
+        return False, None, "-", f"compare {check.compare!r} needs one value, got Repetitions"
     try:
-        ours = np.asarray(_numeric(got), dtype=float)
+        ours = np.asarray(_numeric(got.values if isinstance(got, Repetitions) else got), dtype=float)
     except (TypeError, ValueError) as exc:
-        return CheckResult(
-            check.name, check.expected, got, None, _tol_text(check), False, f"not numeric: {exc}"
-        )
-    printed = np.asarray(check.expected, dtype=float)
-    if ours.shape != printed.shape:
-        message = f"shape {ours.shape} differs from the printed shape {printed.shape}"
-        return CheckResult(check.name, check.expected, got, None, _tol_text(check), False, message)
-    return _numeric_verdict(check, got, ours, printed)
+        return False, None, "-", f"not numeric: {exc}"
+    target = np.asarray(printed, dtype=float)
+    if check.baseline_check is not None:
+        target = target - np.asarray(check.baseline_check.expected, dtype=float)
+    shape = ours.shape[1:] if isinstance(got, Repetitions) else ours.shape
+    if shape != target.shape:
+        return False, None, "-", f"shape {shape} differs from the printed shape {target.shape}"
+    if not np.all(np.isfinite(ours)):
+        return False, None, "-", "not finite"
+    return _numeric_verdict(check, got, ours, target)
 
 
 def _numeric_verdict(check, got, ours, printed):
+    rounding = printed_rounding(check, printed)
+    if check.baseline_check is not None:  # the change between two printed values: both roundings
+        base = check.baseline_check
+        rounding = printed_rounding(check, np.asarray(check.expected, float)) + printed_rounding(
+            base, np.asarray(base.expected, float)
+        )
     if check.compare == "close":
         diff = np.abs(ours - printed)
-        passed = bool(np.all(diff <= check.tolerance + check.rtol * np.abs(printed)))
-        return CheckResult(check.name, check.expected, got, _scalar(diff.max()), _tol_text(check), passed)
-    if check.compare == "order":
-        # Same order of magnitude: the ratio of absolute values stays within `factor`.
-        ratio = np.abs(ours) / np.abs(printed)
-        passed = bool(np.all((ratio <= check.factor) & (ratio >= 1 / check.factor)))
-        return CheckResult(check.name, check.expected, got, _scalar(ratio.max()), _tol_text(check), passed)
+        bound = rounding + check.tolerance * (check.decimals is None) + check.rtol * np.abs(printed)
+        return bool(np.all(diff <= bound)), _scalar(diff.max()), _tol_text(check, bound), ""
+    if check.compare in ("order", "magnitude"):
+        if np.any(printed == 0):
+            return False, None, "-", f"compare {check.compare!r} needs nonzero printed values"
+        ratio = ours / printed if check.compare == "order" else np.abs(ours) / np.abs(printed)
+        inside = (ratio <= check.factor) & (ratio >= 1 / check.factor)
+        worst = ratio.flat[np.argmax(np.abs(np.log(np.abs(ratio) + 1e-300)))]
+        message = "" if check.compare == "magnitude" or np.all(ratio > 0) else "sign differs"
+        return bool(np.all(inside)), _scalar(worst), _tol_text(check), message
+    if check.compare == "band":
+        # `level` holds for the whole check: each of its m numbers gets 1 - (1 - level)/m (Bonferroni)
+        each = 1 - (1 - check.level) / max(1, printed.size)
+        low, high = got.band(check.band, each, check.scale)
+        inside = (printed >= low - rounding) & (printed <= high + rounding)
+        center = got.center(check.scale)
+        text = f"{check.level:.0%} band [{_fmt(low)}, {_fmt(high)}] of {got.n} reps"
+        return bool(np.all(inside)), _scalar(np.abs(center - printed).max()), text, ""
     diff = ours - printed
-    passed = bool(
-        np.all(diff <= check.tolerance) if check.compare == "at_most" else np.all(diff >= -check.tolerance)
-    )
-    return CheckResult(check.name, check.expected, got, _scalar(diff.max()), _tol_text(check), passed)
+    if check.compare == "at_most":
+        return bool(np.all(diff <= check.tolerance)), _scalar(diff.max()), _tol_text(check), ""
+    return bool(np.all(diff >= -check.tolerance)), _scalar(diff.min()), _tol_text(check), ""
 
 
-def _tol_text(check):
+def printed_rounding(check, printed):
+    """Half a unit of the last printed digit of each printed number (0 when the precision is not given).
+
+    Examples
+    --------
+    >>> from symnum.reproduce.expected import Check
+    >>> printed_rounding(Check("x", 0, significant=5), np.array([2.0570e-7, -6.8108e-3])).tolist()
+    [5e-12, 5e-08]
+    """
+    if check.decimals is not None:
+        return np.full(np.shape(printed), 0.5 * 10.0**-check.decimals)
+    if check.significant is not None:
+        exponent = np.floor(np.log10(np.where(printed == 0, 1.0, np.abs(printed))))
+        # round() strips the float noise of 10.0**k (e.g. 5.000000000000001e-12)
+        return np.vectorize(lambda e: float(f"{0.5 * 10.0 ** (e - check.significant + 1):.6g}"))(exponent)
+    return np.zeros(np.shape(printed))
+
+
+def _tol_text(check, bound=None):
     if check.compare == "order":
-        return f"ratio within x{check.factor:g}"
+        return f"same sign, ratio within x{check.factor:g}"
+    if check.compare == "magnitude":
+        return f"|ratio| within x{check.factor:g}"
     if check.compare in ("at_most", "at_least"):
         sign = "<=" if check.compare == "at_most" else ">="
         return f"{sign} printed" + (f" (slack {check.tolerance:g})" if check.tolerance else "")
+    if check.decimals is not None:
+        return f"abs {0.5 * 10.0**-check.decimals:g}"
+    if check.significant is not None:
+        return f"{check.significant} significant digits (abs <= {np.max(bound):.3g})"
     parts = [f"abs {check.tolerance:g}"] if check.tolerance else []
     parts += [f"rel {check.rtol:g}"] if check.rtol else []
-    return " + ".join(parts)
+    return " + ".join(parts) or "abs 0"
+
+
+def _fmt(value):
+    values = np.atleast_1d(value)
+    text = ", ".join(f"{v:.4g}" for v in values.ravel()[:3])
+    return text + (", ..." if values.size > 3 else "")
 
 
 def _numeric(value):
@@ -135,6 +334,8 @@ def _exact(value):
         return bool(value)
     if isinstance(value, (str, int, Fraction)):
         return value
+    if isinstance(value, np.integer):
+        return int(value)
     if getattr(value, "is_Rational", False):
         return Fraction(int(value.p), int(value.q))
     if isinstance(value, (float, np.floating)) and math.isfinite(value) and float(value).is_integer():

@@ -14,6 +14,8 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
+from symnum.reproduce.guard import no_expected_values
+
 KINDS = ("exact", "statistical", "qualitative")
 #: Folders of ``papers/`` whose item ids have a shorter prefix (``gclc:corpus`` is in ``papers/gclc-corpus``).
 FOLDERS = {"gclc": "gclc-corpus"}
@@ -35,8 +37,9 @@ class Item:
     id : str
         ``"<thesis>:<name>"``, e.g. ``"bondyfalat2000:table-2.1"``.
     kind : str
-        ``exact`` (printed digits match within a tolerance), ``statistical`` (same experiment with seeds:
-        same order of magnitude or trend) or ``qualitative`` (figure regenerated, its claim checked).
+        How its checks were chosen — ``exact`` (printed digits, within half a unit of the last one),
+        ``statistical`` (same experiment with seeds: the printed value within a band of our repetitions) or
+        ``qualitative`` (figure regenerated, its claim checked). Every kind gates the run alike.
     title : str
         One line saying what the item is.
     compute : callable
@@ -199,7 +202,9 @@ def _load_script(path):
     before = set(_REGISTRY)
     _LOADED.add(path)
     try:
-        spec.loader.exec_module(module)
+        # An item script may not read its printed values at import time either.
+        with no_expected_values(f"item script {path}"):
+            spec.loader.exec_module(module)
     except Exception:
         _BROKEN[path] = traceback.format_exc()
         return

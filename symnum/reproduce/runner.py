@@ -11,6 +11,7 @@ from symnum._io import atomic_path, atomic_write
 from symnum.reproduce import registry
 from symnum.reproduce.compare import CheckResult, compare, plain
 from symnum.reproduce.expected import load_expected
+from symnum.reproduce.guard import no_expected_values
 
 
 @dataclass
@@ -86,7 +87,8 @@ class Context:
 
 @dataclass
 class ItemReport:
-    """Outcome of one item: verdict ``pass``, ``fail`` or ``error``, its checks and outputs."""
+    """Outcome of one item: verdict ``pass`` (every check passes or differs as documented), ``fail`` (a
+    check fails) or ``error`` (the item did not run), its checks and outputs."""
 
     id: str
     kind: str
@@ -118,9 +120,18 @@ class Report:
 
     @property
     def exit_code(self):
-        """0 when every exact item passes and no item errors, else 1."""
-        bad = [r for r in self.items if r.verdict == "error" or (r.kind == "exact" and r.verdict != "pass")]
-        return 1 if bad else 0
+        """0 when no check fails and no item errors, else 1 — whatever the kind of the item.
+
+        The kind says how a check was chosen (exact digits, a statistical band, a qualitative claim), not
+        whether it counts. A documented difference (``expected_difference``) does not fail the run.
+        """
+        return 1 if any(r.verdict != "pass" for r in self.items) else 0
+
+    def known_differences(self):
+        """``[(item id, check name, reason)]``: every check that differs from the thesis as documented."""
+        return [
+            (r.id, c.name, c.expected_difference) for r in self.items for c in r.checks if c.status == "known"
+        ]
 
     def as_dict(self):
         return {"items": [r.as_dict() for r in self.items]}
@@ -137,17 +148,38 @@ class Report:
                     (r.id, r.kind, "-", "-", "-", "-", "-", f"{r.verdict}: {r.error.splitlines()[-1]}")
                 )
             for c in r.checks:
-                verdict = ("pass" if c.passed else "FAIL") + (f" ({c.message})" if c.message else "")
+                word = {"pass": "pass", "known": "known difference", "fail": "FAIL"}[c.status]
+                verdict = word + (f" ({c.message})" if c.message else "")
                 diff = "-" if c.difference is None else _short(c.difference)
                 row = (r.id, r.kind, c.name, _short(c.expected), _short(c.got), diff, c.tolerance, verdict)
                 rows.append(row)
         return _columns(rows) + "\n" + self.summary()
 
     def summary(self):
+        """Counts of items and checks, then every failed check and every documented difference with its
+        reason (the erratum or why the thesis's number cannot be matched)."""
         counts = {v: sum(r.verdict == v for r in self.items) for v in ("pass", "fail", "error")}
-        return (
-            f"{len(self.items)} items: {counts['pass']} pass, {counts['fail']} fail, {counts['error']} error"
-        )
+        checks = [c for r in self.items for c in r.checks]
+        status = {s: sum(c.status == s for c in checks) for s in ("pass", "known", "fail")}
+        lines = [
+            f"{len(self.items)} items: {counts['pass']} pass, {counts['fail']} fail, "
+            f"{counts['error']} error; "
+            f"{len(checks)} checks: {status['pass']} pass, {status['known']} known differences, "
+            f"{status['fail']} fail"
+        ]
+        failed = [(r.id, c) for r in self.items for c in r.checks if c.status == "fail"]
+        if failed:
+            lines.append("failed checks:")
+            lines += [f"  {i} {c.name}: {c.message or 'outside ' + c.tolerance}" for i, c in failed]
+        errors = [r for r in self.items if r.verdict == "error"]
+        if errors:
+            lines.append("items in error:")
+            lines += [f"  {r.id}: {(r.error.strip().splitlines() or ['?'])[-1]}" for r in errors]
+        known = self.known_differences()
+        if known:
+            lines.append("known differences (expected_difference, see ERRATA.md):")
+            lines += [f"  {i} {name}: {reason}" for i, name, reason in known]
+        return "\n".join(lines)
 
 
 def run_item(item, values, ctx):
@@ -157,7 +189,9 @@ def run_item(item, values, ctx):
         error = f"no printed values for {item.id} in papers/{item.thesis}/expected.toml"
         return ItemReport(item.id, item.kind, item.title, "error", [], 0.0, error)
     try:
-        ours = item.compute(ctx)
+        # The comparison is the harness's alone: no compute function may read a printed value.
+        with no_expected_values(item.id):
+            ours = item.compute(ctx)
         if not isinstance(ours, dict):
             raise TypeError(f"compute function of {item.id} returned {type(ours).__name__}, not a dict")
     except Exception:
@@ -178,7 +212,15 @@ def _check(check, ours):
 
 
 def run(
-    patterns=None, *, papers_dir=None, quick=False, seed=0, scheduler=None, executor="local", progress=None
+    patterns=None,
+    *,
+    papers_dir=None,
+    quick=False,
+    seed=0,
+    scheduler=None,
+    executor="local",
+    progress=None,
+    out_dir=None,
 ):
     """Run the items matching `patterns` (all registered items when None) and return a :class:`Report`.
 
@@ -196,6 +238,8 @@ def run(
     executor : {"local", "process", "dask"}
     progress : bool, optional
         Progress bar on stderr; default: when stderr is a terminal.
+    out_dir : path, optional
+        Where outputs go, one folder per thesis (default: ``papers/<thesis>/out``).
     """
     root = Path(papers_dir) if papers_dir is not None else registry.default_papers_dir()
     registry.discover(root)
@@ -206,11 +250,14 @@ def run(
     for item in _progress(chosen, progress):
         if item.thesis not in expected:
             expected[item.thesis] = load_expected(root / item.thesis / "expected.toml")
-        out_dir = root / item.thesis / "out"
-        ctx = Context(item.id, out_dir, quick, seed, scheduler, executor, progress)
+        ctx = Context(item.id, _out(root, out_dir, item.thesis), quick, seed, scheduler, executor, progress)
         reports.append(run_item(item, expected[item.thesis]["items"].get(item.name), ctx))
-    _write_thesis_reports(root, reports)
+    _write_thesis_reports(root, reports, out_dir)
     return Report(reports)
+
+
+def _out(root, out_dir, folder):
+    return root / folder / "out" if out_dir is None else Path(out_dir) / folder
 
 
 def _broken_report(path, error):
@@ -228,12 +275,12 @@ def _progress(chosen, on):
     return tqdm(chosen, desc="reproduce", unit="item", file=sys.stderr)
 
 
-def _write_thesis_reports(root, reports):
+def _write_thesis_reports(root, reports, out_dir=None):
     """Write ``papers/<thesis>/out/report.md``: the printed values beside ours, for each thesis run."""
     for thesis in sorted({r.id.split(":")[0] for r in reports}):
         mine = Report([r for r in reports if r.id.startswith(thesis + ":")])
         report = f"# {thesis}\n\n```\n{mine.table()}\n```\n"
-        atomic_write(root / registry.folder(thesis) / "out" / "report.md", report)
+        atomic_write(_out(root, out_dir, registry.folder(thesis)) / "report.md", report)
 
 
 def _short(value, width=36):

@@ -78,9 +78,13 @@ def fig_3_3_task(rng, n, p, count=500, vectors=500, beta=15.0, model="digit", an
     v = positive_unit_vectors(n, vectors, rng)
     ga = decompose(b, "ga", beta, p, max_distance=np.inf)
     schur = decompose(b, "schur", max_distance=np.inf)
+    ga_errors, schur_errors = criterion_2(a, ga, v), criterion_2(a, schur, v)
     return {
-        "ga": float(criterion_2(a, ga, v).mean()),
-        "schur": float(criterion_2(a, schur, v).mean()),
+        "ga": float(ga_errors.mean()),
+        "schur": float(schur_errors.mean()),
+        # the spread over the rotations: a confidence band for the mean (symnum reproduce)
+        "ga_std": float(ga_errors.std(ddof=1)),
+        "schur_std": float(schur_errors.std(ddof=1)),
         "ga_frobenius": float(criterion_1(a, ga).mean()),
         "schur_frobenius": float(criterion_1(a, schur).mean()),
     }
@@ -97,8 +101,9 @@ def beta_task(rng, n, p, betas, count=500, vectors=500, model="digit", angles="u
     v = positive_unit_vectors(n, vectors, rng)
     out = {}
     for beta in betas:
-        d = decompose(b, "ga", beta, p, max_distance=np.inf)
-        out[f"beta_{beta:g}"] = float(criterion_2(a, d, v).mean())
+        errors = criterion_2(a, decompose(b, "ga", beta, p, max_distance=np.inf), v)
+        out[f"beta_{beta:g}"] = float(errors.mean())
+        out[f"beta_{beta:g}_std"] = float(errors.std(ddof=1))  # spread over the rotations
     return out
 
 

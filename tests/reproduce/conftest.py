@@ -23,7 +23,7 @@ def papers(tmp_path, clean_registry):
         textwrap.dedent("""
         import numpy as np
         import pandas as pd
-        from symnum.reproduce import item
+        from symnum.reproduce import Repetitions, item
 
         @item("toy:good", kind="exact", title="a passing exact item")
         def good(ctx):
@@ -34,11 +34,19 @@ def papers(tmp_path, clean_registry):
         def bad(ctx):
             return {"value": 1.1}
 
-        @item("toy:stat", kind="statistical", title="order of magnitude, quick aware")
+        @item("toy:stat", kind="statistical", title="a band of seeded repetitions, quick aware")
         def stat(ctx):
             n = ctx.repeats(1000, 10)
             rng = np.random.default_rng(ctx.seed)
-            return {"mean_abs": float(np.mean(np.abs(rng.normal(size=n)))), "n": n}
+            return {"mean_abs": Repetitions(np.abs(rng.normal(size=n))), "n": n}
+
+        @item("toy:claim", kind="qualitative", title="a qualitative claim that does not hold")
+        def claim(ctx):
+            return {"claim": False}
+
+        @item("toy:known", kind="exact", title="a documented difference")
+        def known(ctx):
+            return {"N": 455, "k": 7}
 
         @item("toy:boom", kind="qualitative", title="raises")
         def boom(ctx):
@@ -50,20 +58,32 @@ def papers(tmp_path, clean_registry):
         thesis = "toy"
         [items.good.checks.half]
         expected = 0.5
-        tolerance = 1e-4
+        decimals = 3
         [items.good.checks.vec]
         expected = [1, 2]
-        tolerance = 0
+        decimals = 0
         [items.good.checks.name]
         expected = "ok"
         [items.good.checks.flag]
         expected = true
         [items.bad.checks.value]
         expected = 1.0
-        tolerance = 0.01
+        decimals = 2
         [items.stat.checks.mean_abs]
-        expected = 0.8
-        compare = "order"
+        expected = 0.7979
+        compare = "band"
+        band = "mean"
+        source = "E|N(0, 1)| = sqrt(2/pi)"
+        [items.claim.checks.claim]
+        expected = true
+        [items.known.checks.N]
+        expected = 364
+        compare = "equal"
+        expected_difference = "erratum: 364 contradicts D = 100"
+        corrected = 455
+        [items.known.checks.k]
+        expected = 7
+        compare = "equal"
         [items.boom.checks.claim]
         expected = true
     """)

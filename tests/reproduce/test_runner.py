@@ -21,6 +21,46 @@ def test_verdicts_and_exit_code(papers):
     assert report.exit_code == 1
 
 
+@pytest.mark.parametrize("kind", ["exact", "statistical", "qualitative"])
+def test_a_failed_check_fails_the_run_whatever_the_kind(papers, kind):
+    """The kind says how a check was chosen, not whether it counts."""
+    (papers / "toy" / "kinds.py").write_text(
+        "from symnum.reproduce import item\n"
+        f"@item('toy:{kind}-item', kind='{kind}')\n"
+        "def f(ctx):\n    return {'value': 2.0}\n"
+    )
+    with open(papers / "toy" / "expected.toml", "a") as toml:
+        toml.write(f'[items."{kind}-item".checks.value]\nexpected = 1.0\ndecimals = 1\n')
+    report = run([f"toy:{kind}-item"], papers_dir=papers, progress=False)
+    assert report.items[0].verdict == "fail" and report.exit_code == 1
+    assert f"toy:{kind}-item value" in report.summary()
+
+
+def test_qualitative_claim_that_fails_fails_the_run(papers):
+    report = run(["toy:claim"], papers_dir=papers, progress=False)
+    assert report.items[0].kind == "qualitative" and report.exit_code == 1
+
+
+def test_known_differences_pass_and_are_listed_in_the_summary(papers):
+    report = run(["toy:known"], papers_dir=papers, progress=False)
+    (known, k) = report.items[0].checks
+    assert known.status == "known" and known.expected == 364 and known.got == 455
+    assert k.status == "pass" and report.exit_code == 0
+    summary = report.summary()
+    assert "1 known differences" in summary and "toy:known N: erratum: 364 contradicts D = 100" in summary
+    assert "known difference" in report.table()
+
+
+def test_a_stale_known_difference_fails(papers):
+    (papers / "toy" / "expected.toml").write_text(
+        (papers / "toy" / "expected.toml")
+        .read_text()
+        .replace("expected = 7\n", 'expected = 7\nexpected_difference = "x"\n')
+    )
+    report = run(["toy:known"], papers_dir=papers, progress=False)
+    assert report.exit_code == 1 and "stale" in report.items[0].checks[1].message
+
+
 def test_only_passing_items_exit_zero(papers):
     assert run(["toy:good", "toy:stat"], papers_dir=papers, progress=False).exit_code == 0
 
@@ -42,7 +82,9 @@ def test_outputs_written_atomically_under_out(papers):
 
 def test_select_patterns_and_unknown_ids(papers):
     run(["toy:good"], papers_dir=papers, progress=False)
-    assert [it.id for it in select(["toy"])] == ["toy:bad", "toy:boom", "toy:good", "toy:stat"]
+    assert [it.id for it in select(["toy"])] == [
+        "toy:bad", "toy:boom", "toy:claim", "toy:good", "toy:known", "toy:stat"
+    ]  # fmt: skip
     assert [it.id for it in select(["toy:b*"])] == ["toy:bad", "toy:boom"]
     with pytest.raises(UnknownItemError, match="closest: toy:good"):
         select(["toy:goood"])
@@ -58,7 +100,10 @@ def test_cli_list_json_and_exit_codes(papers, tmp_path, capsys):
     assert code == 1
     data = json.loads(report.read_text())
     verdicts = {it["id"]: it["verdict"] for it in data["items"]}
-    assert verdicts == {"toy:bad": "fail", "toy:boom": "error", "toy:good": "pass", "toy:stat": "pass"}
+    assert verdicts == {
+        "toy:bad": "fail", "toy:boom": "error", "toy:claim": "fail", "toy:good": "pass", "toy:known": "pass",
+        "toy:stat": "pass",
+    }  # fmt: skip
     good = next(it for it in data["items"] if it["id"] == "toy:good")
     assert good["kind"] == "exact"
     assert {"name": "half", "expected": 0.5, "got": 0.5000001}.items() <= good["checks"][0].items()
@@ -118,6 +163,7 @@ def test_scheduler_option_hands_sweeps_to_dask(tmp_path, clean_registry):
     (root / "swept" / "mean.py").write_text(SWEPT)
     (root / "swept" / "expected.toml").write_text(
         'thesis = "swept"\n[items.mean.checks.std_sigma2]\nexpected = 2.0\ncompare = "order"\nfactor = 1.5\n'
+        'derivation = "std of 100 normal draws: within 1.5x"\n'
     )
     local = run(papers_dir=root, progress=False).items[0]
     pids = pd.read_csv(root / "swept" / "out" / "mean-pids.csv")
@@ -139,3 +185,49 @@ def test_broken_script_is_reported_and_the_others_run(papers, capsys):
     assert report.exit_code == 1
     assert main(["reproduce", "--papers", str(papers), "--list"]) == 0
     assert "broken.py failed to load: ImportError: missing piece" in capsys.readouterr().err
+
+
+READERS = {
+    "open": "open(PATH).read()",
+    "pathlib": "Path(PATH).read_text()",
+    "os.open": "os.read(os.open(PATH, os.O_RDONLY), 10)",
+    "load_expected": "load_expected(PATH)",
+    "tomllib": "tomllib.load(open(PATH, 'rb'))",
+    "subprocess": "subprocess.run(['cat', PATH], check=True, capture_output=True).stdout",
+}
+
+
+@pytest.mark.parametrize("how", sorted(READERS))
+def test_a_compute_function_cannot_read_the_printed_values(papers, how):
+    """The comparison is the harness's alone: an item that reads expected.toml is in error, not passing."""
+    path = papers / "toy" / "expected.toml"
+    (papers / "toy" / "cheat.py").write_text(
+        "import os, subprocess, tomllib\nfrom pathlib import Path\n"
+        "from symnum.reproduce import item, load_expected\n"
+        f"PATH = {str(path)!r}\n"
+        "@item('toy:cheat', kind='exact')\n"
+        f"def cheat(ctx):\n    text = {READERS[how]}\n    return {{'value': 1.0}}\n"
+    )
+    with open(path, "a") as toml:
+        toml.write("[items.cheat.checks.value]\nexpected = 1.0\ndecimals = 1\n")
+    report = run(["toy:cheat"], papers_dir=papers, progress=False)
+    (cheat,) = report.items
+    assert cheat.verdict == "error" and report.exit_code == 1
+    assert "ExpectedAccessError" in cheat.error and "may not read the printed values" in cheat.error
+    assert path.read_text()  # the harness itself still reads it
+
+
+def test_an_item_script_cannot_read_the_printed_values_at_import(papers):
+    (papers / "toy" / "peek.py").write_text(
+        "from pathlib import Path\nVALUES = (Path(__file__).parent / 'expected.toml').read_text()\n"
+    )
+    report = run(["toy:good"], papers_dir=papers, progress=False)
+    broken = by_id(report)["toy:peek.py"]
+    assert broken.verdict == "error" and "ExpectedAccessError" in broken.error
+    assert report.exit_code == 1
+
+
+def test_out_dir_keeps_outputs_out_of_papers(papers, tmp_path):
+    run(["toy:good"], papers_dir=papers, progress=False, out_dir=tmp_path / "elsewhere")
+    assert (tmp_path / "elsewhere" / "toy" / "good.csv").exists()
+    assert not (papers / "toy" / "out").exists()
