@@ -1,8 +1,8 @@
 """The ``symnum`` command.
 
 ``symnum reproduce --all`` regenerates every registered thesis table and figure under
-``papers/<thesis>/out/`` and prints the comparison with the printed values. Exit codes: 0 when every exact
-item passes (and nothing errors), 1 otherwise, 2 for a usage error.
+``papers/<thesis>/out/`` and prints the comparison with the printed values. Exit codes: 0 when no check
+fails and nothing errors (documented differences listed, not failing), 1 otherwise, 2 for a usage error.
 """
 
 import argparse

@@ -42,7 +42,9 @@ def printed_table():
     for line in lines[1:]:
         err, method, *entries = line.split("\t")
         F = np.array([float(e) for e in entries]).reshape(3, 3)
-        out[float(err), method] = F, np.array([half_unit(e) for e in entries]).reshape(3, 3)
+        rounding = np.array([half_unit(e) for e in entries]).reshape(3, 3)
+        rounding[2, 2] = 0.0  # F33 = 1 is the normalisation, exact
+        out[float(err), method] = F, rounding
     return out
 
 

@@ -8,8 +8,10 @@ conjectures are), a summary per method, and the reason for each theorem no metho
 counts (issue 10) are the baseline in ``expected.toml``.
 
 Quick mode (``--quick``, used by the test suite): a systematic sample — every 13th file, 8 files — with
-Wu, Gröbner and the area method; the counts are scaled to the 104 files. Full mode: every file, every
-method (about 15 minutes on one core).
+Wu, Gröbner and the area method. A sample cannot show that we prove at least as many as GCLC: in quick mode
+each count is the upper end of the 95 % Clopper–Pearson interval of the 104-file count given the sample
+(the check then says only that GCLC's count is not above what the sample allows, and fails when the sample
+proves too few). Full mode: every file, every method, the counts themselves (about 15 minutes on one core).
 """
 
 import json
@@ -62,16 +64,34 @@ def compute(ctx):
     ctx.outputs.append(
         str(atomic_write(ctx.out_dir / "corpus.json", json.dumps(report, indent=1, ensure_ascii=False)))
     )
-    scale = len(theorems) / len(chosen)  # 1 in full mode
     s = report["summary"]
+
+    def count(key):
+        return total_bound(s[key]["proved"], len(chosen), len(theorems))
+
     return {
         "files_read": len(theorems),
         "unsupported_constructs": sum(len(t.unsupported) for t in theorems),
-        "proved_by_some_method": round(s["any"]["proved"] * scale),
-        "wu_proved": round(s["wu"]["proved"] * scale),
-        "groebner_proved": round(s["groebner"]["proved"] * scale),
-        "area_proved": round(s["area"]["proved"] * scale),
+        "proved_by_some_method": count("any"),
+        "wu_proved": count("wu"),
+        "groebner_proved": count("groebner"),
+        "area_proved": count("area"),
     }
+
+
+def total_bound(proved, sampled, total, level=0.95):
+    """The count over `total` files: exact when every file ran, else the upper end of the Clopper–Pearson
+    interval of the proportion `proved`/`sampled` (at `level`), times `total`.
+
+    >>> total_bound(86, 104, 104), total_bound(7, 8, 104)
+    (86, 103)
+    """
+    if sampled == total:
+        return proved
+    from scipy.stats import beta
+
+    upper = 1.0 if proved == sampled else beta.ppf(1 - (1 - level) / 2, proved + 1, sampled - proved)
+    return int(upper * total)
 
 
 if __name__ == "__main__":
