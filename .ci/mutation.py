@@ -27,22 +27,21 @@ GROUPS = {
         "items": [f"richard2011:{i}" for i in PART2],
     },
     "rotations": {
-        "mutate": ["symnum/rotations/three_d.py", "symnum/rotations/decompose.py", "symnum/rotations/isoclinic.py"],
+        "mutate": [f"symnum/rotations/{m}.py" for m in ("three_d", "decompose", "isoclinic")],
         "tests": ["tests/rotations/test_spec_checks.py", "tests/rotations/test_three_d.py"],
-        "items": ["richard2011:examples", "richard2011:fig-1.4", "richard2011:fig-3.2", "richard2011:fig-3.3"],
+        "items": [f"richard2011:{i}" for i in ("examples", "fig-1.4", "fig-3.2", "fig-3.3")],
     },
     "vision": {
-        "mutate": ["symnum/vision/p3p.py", "symnum/vision/kruppa.py", "symnum/vision/camera.py"],
-        "tests": ["tests/vision/test_p3p.py", "tests/vision/test_kruppa.py", "tests/vision/test_camera_epipolar.py"],
-        "items": ["bondyfalat2000:table-2.1", "bondyfalat2000:fig-2.2", "bondyfalat2000:table-2.3",
-                  "bondyfalat2000:table-2.4", "bondyfalat2000:fig-2.6", "bondyfalat2000:fig-2.7"],
+        "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "kruppa", "camera")],
+        "tests": [f"tests/vision/test_{m}.py" for m in ("p3p", "kruppa", "camera_epipolar")],
+        "items": [f"bondyfalat2000:{i}" for i in ("table-2.1", "fig-2.2", "table-2.3", "table-2.4", "fig-2.6",
+                                                  "fig-2.7")],
     },
     "polys": {
-        "mutate": ["symnum/polys/resultants.py", "symnum/polys/quotient.py", "symnum/polys/solve.py",
-                   "symnum/polys/iterative.py", "symnum/polys/_core.py", "symnum/polys/_linalg.py"],
-        "tests": ["tests/polys/test_resultants.py", "tests/polys/test_iterative.py", "tests/polys/test_solve.py"],
-        "items": ["bondyfalat2000:example-1", "bondyfalat2000:sing", "bondyfalat2000:table-1.1",
-                  "bondyfalat2000:table-2.1"],
+        "mutate": [f"symnum/polys/{m}.py" for m in ("resultants", "quotient", "solve", "iterative", "_core",
+                                                     "_linalg")],
+        "tests": [f"tests/polys/test_{m}.py" for m in ("resultants", "iterative", "solve")],
+        "items": [f"bondyfalat2000:{i}" for i in ("example-1", "sing", "table-1.1", "table-2.1")],
     },
 }  # fmt: skip
 KILLED = {1, 3, 36, 24, -24, 152, 255, 37}
@@ -79,7 +78,7 @@ def show(key):
 def run_group(group, children):
     configure(group)
     subprocess.run(["rm", "-rf", "mutants"], check=True)
-    start, cpu = time.time(), time.process_time()
+    start = time.time()
     subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(children)], check=False)
     seconds = time.time() - start
     by_file = results(GROUPS[group])
@@ -96,7 +95,7 @@ def run_group(group, children):
               "| file | mutants | killed | not killed | score |", "|---|---|---|---|---|"]  # fmt: skip
     report += [f"| `{s}` | {n} | {k} | {m} | {k / max(n, 1):.1%} |" for s, n, k, m in rows]
     report += ["", "## Not killed (exit code: 0 survived, 33 no test reaches it, None not run)", ""]
-    for source, key, code in survivors:
+    for _source, key, code in survivors:
         report += [f"### `{key}` ({code})", "", "```diff", show(key), "```", ""]
     out = Path("mutation-report")
     out.mkdir(exist_ok=True)
