@@ -434,16 +434,21 @@ def circle_batch(R, alpha, beta, steps, scale="alpha", scheme="euler"):
     >>> circle_batch([1, "0.8"], 20, 20, 2, scale="beta")[:, 1].tolist()
     [[0, 16], [-1, 16], [-2, 15]]
     """
-    rs, als, bes = np.broadcast_arrays(np.asarray(R, dtype=object), np.asarray(alpha), np.asarray(beta))
+    # object arrays: NumPy would store a scale ≥ 2^63 as uint64 and wrap it to a negative int64, or
+    # refuse it (found by tests/property/test_digital.py: a silently wrong circle at β = 2^63)
+    rs, als, bes = np.broadcast_arrays(*(np.asarray(v, dtype=object) for v in (R, alpha, beta)))
     starts = [
         circle_start(r, int(a), int(b)) for r, a, b in zip(rs.ravel(), als.ravel(), bes.ravel(), strict=True)
     ]
     y0 = [s[1] for s in starts]
     steps = _steps(steps)
-    dtype = int_dtype(max(abs(v) for v in y0), int(bes.min()), steps)
-    beta_arr = bes.ravel().astype(np.int64).astype(dtype)
+    alphas, betas = [int(a) for a in als.ravel()], [int(b) for b in bes.ravel()]
+    # the divisors 2β (Heun) and α (β-scale) must fit as well as the values (found by the same test)
+    largest = max(max(abs(v) for v in y0), 2 * max(betas), max(alphas))
+    dtype = int_dtype(largest, min(betas), steps)
+    beta_arr = np.array(betas, dtype=dtype)
     y0 = np.array(y0, dtype=dtype)
-    d = _divisor(scale, als.ravel().astype(np.int64).astype(dtype), beta_arr)
+    d = _divisor(scale, np.array(alphas, dtype=dtype), beta_arr)
     incs = _increments_fn(scheme, beta_arr)
     out = np.empty((steps + 1, y0.size, 2), dtype=dtype)
     state = _batch_start(y0, d)

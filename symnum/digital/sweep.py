@@ -188,8 +188,10 @@ def run_scale(scheme, k, radii, steps=None, method="auto"):
     dict of arrays (one entry per radius)
         ``radius``, ``breaks`` (count), ``first_break`` (−1 if none), ``violations`` (breaks starting in
         the theorem's square), ``closed`` (a final pixel 8-adjacent to the start), ``covered`` (the theorem's
-        initial-arc condition holds), ``events`` (radius ran by jumps), plus ``k``, ``beta``, ``steps`` and
-        ``dtype``.
+        initial-arc condition holds), ``events`` (radius ran by jumps), ``mask`` (True where the radius is
+        valid, ρ ≥ 1; the other rows hold no run), ``error`` (0: the integer arithmetic is exact, int64
+        only where :func:`~symnum.digital.schemes.int_dtype` proves it cannot overflow) and ``reason``
+        ("" where valid), plus ``k``, ``beta``, ``steps`` and ``dtype``.
 
     Examples
     --------
@@ -202,11 +204,18 @@ def run_scale(scheme, k, radii, steps=None, method="auto"):
     >>> ev = run_scale("euler", 5, [20, 31, 40], method="events")
     >>> ev["breaks"].tolist(), ev["first_break"].tolist() == out["first_break"].tolist()
     ([0, 1, 42], True)
+
+    A radius that is not one is masked out with its reason, not run as a circle of radius 0:
+
+    >>> bad = run_scale("euler", 5, [0, 20])
+    >>> bad["mask"].tolist(), bad["closed"].tolist(), str(bad["reason"][0])
+    ([False, True], [False, False], 'radius must be a positive integer (rho >= 1)')
     """
     if scheme not in THEOREM_SHRINK:
         raise ValueError(f"scheme must be 'euler' or 'heun', got {scheme!r}")
     beta = 2**k
-    radii = np.asarray(radii, dtype=np.int64)
+    given = np.asarray(radii)
+    radii, mask, reason = _radii(radii)
     steps = one_turn(beta) + 1 if steps is None else int(steps)
     dtype = int_dtype(int(radii.max()) * beta, beta, steps)
     half = beta - THEOREM_SHRINK[scheme]
@@ -234,13 +243,18 @@ def run_scale(scheme, k, radii, steps=None, method="auto"):
     for n in range(body, steps):
         _run_steps(scheme, k, x, y, ids, n, 1, tally)
         closed |= ((np.abs((x >> k) - start[0]) <= 1) & (np.abs((y >> k) - start[1]) <= 1)).astype(bool)
+    bad = ~mask
+    tally.breaks[bad], tally.first[bad], tally.violations[bad], closed[bad] = 0, -1, 0, False
     return {
-        "radius": radii,
+        "radius": np.where(mask, radii, given) if bad.any() else radii,
         "breaks": tally.breaks,
         "first_break": tally.first,
         "violations": tally.violations,
         "closed": closed,
-        "covered": radii < half,
+        "covered": (radii < half) & mask,
+        "mask": mask,
+        "error": np.zeros(radii.size, dtype=np.int64),
+        "reason": reason,
         "events": by_events,
         "k": k,
         "beta": beta,
@@ -249,8 +263,27 @@ def run_scale(scheme, k, radii, steps=None, method="auto"):
     }
 
 
+def _radii(radii):
+    """Radii as int64 (object ints beyond 2^62: NumPy would wrap 2^63 into a negative uint64 → int64),
+    the mask of the valid ones (ρ ≥ 1) with the others run as ρ = 1, and the reasons."""
+    values = [int(r) for r in np.ravel(radii)]
+    if not values:
+        raise ValueError("run_scale: radii is empty")
+    big = max(abs(v) for v in values) >= 2**62
+    arr = np.array(values, dtype=object if big else np.int64)
+    mask = np.array([v >= 1 for v in values], dtype=bool)
+    reason = np.where(mask, "", "radius must be a positive integer (rho >= 1)")
+    arr[~mask] = 1
+    return arr, mask, reason
+
+
 def summarise(out):
     """Counts and first failing radii (−1: none) of one :func:`run_scale` result."""
+    keep = out.get("mask", np.ones(len(out["radius"]), dtype=bool))
+    out = {
+        key: (v[keep] if isinstance(v, np.ndarray) and v.shape[:1] == keep.shape else v)
+        for key, v in out.items()
+    }
     radius, covered = out["radius"], out["covered"]
     order = np.argsort(radius, kind="stable")
     radius, covered = radius[order], covered[order]

@@ -187,7 +187,8 @@ def compile(exprs, args, *, backend="numpy", cse=True, dps=None, cache=True, dis
     TypeError
         If ``exprs`` or ``args`` are not sympy objects (strings are never parsed).
     ValueError
-        If ``exprs`` has free symbols missing from ``args``, ``args`` repeats a symbol, or an option is bad.
+        If ``exprs`` has free symbols missing from ``args``, ``args`` repeats a symbol, an entry contains
+        ``zoo`` (sympy's complex infinity, e.g. from ``1/0``), or an option is bad.
 
     Examples
     --------
@@ -215,6 +216,7 @@ def compile(exprs, args, *, backend="numpy", cse=True, dps=None, cache=True, dis
     exprs, entries, shape = _normalize_exprs(exprs)
     args = _normalize_args(args)
     _check_free_symbols(entries, args)
+    _check_finite_constants(entries)
     key = _cache.cache_key(backend, cse, sympy.srepr(exprs), sympy.srepr(args))
     if cache and (kernel := _cache.memory_get(key)) is not None:
         return kernel._with_dps(dps)
@@ -269,6 +271,17 @@ def _normalize_args(args):
     if len(set(args)) != len(args):
         raise ValueError(f"args repeat a symbol: {', '.join(s.name for s in args)}")
     return args
+
+
+def _check_finite_constants(entries):
+    """sympy folds 1/0 into ``zoo`` (complex infinity): it has no float value (numpy's 1/0 is inf, 0/0
+    nan) and sympy's printers fail on it with a KeyError (found by tests/property/test_kernels.py)."""
+    for i, e in enumerate(entries):
+        if e.has(sympy.zoo):
+            raise ValueError(
+                f"expression {i} contains zoo (complex infinity, what sympy makes of a division by 0): "
+                f"{e!s:.60}; it has no float value, write the limit or use sympy.oo / sympy.nan"
+            )
 
 
 def _check_free_symbols(entries, args):
