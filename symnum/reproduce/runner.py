@@ -140,18 +140,29 @@ class Report:
         return atomic_write(path, json.dumps(self.as_dict(), indent=2, default=str) + "\n")
 
     def table(self):
-        """The comparison report: one row per check (expected, ours, difference, tolerance, verdict)."""
-        rows = [("item", "kind", "check", "expected", "ours", "difference", "tolerance", "verdict")]
+        """The comparison report: one row per check (expected, ours, difference, tolerance and where it comes
+        from, verdict), then the summary."""
+        rows = [("item", "kind", "check", "expected", "ours", "difference", "tolerance", "origin", "verdict")]
         for r in self.items:
             if not r.checks:
-                rows.append(
-                    (r.id, r.kind, "-", "-", "-", "-", "-", f"{r.verdict}: {r.error.splitlines()[-1]}")
-                )
+                last = (r.error.strip().splitlines() or ["?"])[-1]
+                rows.append((r.id, r.kind, "-", "-", "-", "-", "-", "-", f"{r.verdict}: {last}"))
             for c in r.checks:
                 word = {"pass": "pass", "known": "known difference", "fail": "FAIL"}[c.status]
                 verdict = word + (f" ({c.message})" if c.message else "")
                 diff = "-" if c.difference is None else _short(c.difference)
-                row = (r.id, r.kind, c.name, _short(c.expected), _short(c.got), diff, c.tolerance, verdict)
+                origin = _short(c.origin or "-", 40)
+                row = (
+                    r.id,
+                    r.kind,
+                    c.name,
+                    _short(c.expected),
+                    _short(c.got),
+                    diff,
+                    c.tolerance,
+                    origin,
+                    verdict,
+                )
                 rows.append(row)
         return _columns(rows) + "\n" + self.summary()
 
