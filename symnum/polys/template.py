@@ -8,7 +8,7 @@ M_{x_i} = A_i − B D⁻¹ C_i themselves are computed once over the field Q(par
 fills its matrices and solves with its D (``np.linalg.solve`` on stacks). Numeric many times: then a batched
 ``np.linalg.eig`` of M_{f0}ᵀ and batched Newton steps (Bondyfalat 2000, Prop. 3 and Alg. 2)."""
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -31,11 +31,23 @@ class BatchSolutions:
         Relative backward errors (as :class:`symnum.polys.Solutions`).
     mask : bool array (batch, δ)
         Residual ≤ tol (the instance's D was invertible and the root polished).
+    tol : float or None
+        The residual threshold of `mask`.
     """
 
     roots: np.ndarray
     residuals: np.ndarray
     mask: np.ndarray
+    tol: float = None
+
+    @property
+    def reason(self):
+        """Why each root is not valid (a singular D, or its residual above `tol`); "" where it is."""
+        res = self.residuals
+        why = np.where(
+            np.isfinite(res), "residual above tol", "D singular for this instance (roots at infinity?)"
+        )
+        return np.where(self.mask, "", why)
 
 
 class SolverTemplate:
@@ -154,8 +166,8 @@ class SolverTemplate:
         that memory stays bounded (the Macaulay matrices alone take batch × N² numbers)."""
         values = self._values(values)
         parts = [self._solve(values[k : k + chunk]) for k in range(0, len(values), chunk)]
-        names = [f.name for f in fields(BatchSolutions)]
-        return BatchSolutions(*(np.concatenate([getattr(p, f) for p in parts]) for f in names))
+        names = ("roots", "residuals", "mask")
+        return BatchSolutions(*(np.concatenate([getattr(p, f) for p in parts]) for f in names), self.tol)
 
     def multiplication_matrices(self, values):
         """M_{x_1}..M_{x_n} for a batch: array (batch, n, δ, δ). From the compiled symbolic Schur
@@ -192,7 +204,8 @@ class SolverTemplate:
         )
         roots = self._polish(roots, values)
         res = self._residuals(roots, values)
-        return BatchSolutions(roots, res, np.isfinite(res) & (res <= self.tol) & finite[:, None])
+        res = np.where(finite[:, None], res, np.inf)
+        return BatchSolutions(roots, res, np.isfinite(res) & (res <= self.tol), self.tol)
 
     def _values(self, values):
         values = np.asarray(values, dtype=float)

@@ -607,8 +607,11 @@ def _ga_redo(m, angles, planes, err, distance, blocks):
 
 
 def _keep_better(m, rows, a, p, angles, planes, err):
+    """Take the redone planes where they reconstruct better and are a decomposition (orthonormal)."""
     e = plane_error(m[rows], a, p)
-    better = e < err[rows]
+    better = (e < err[rows]) & (
+        _gram_defect(np.swapaxes(p.reshape(len(rows), -1, m.shape[-1]), 1, 2)) <= 1e-12
+    )
     rows = rows[better]
     angles[rows], planes[rows], err[rows] = a[better], p[better], e[better]
 
@@ -962,7 +965,11 @@ def _schur_eigh(m, rule, base):
     if bad.size:
         q, filled = _deflated_basis(m[bad], lam[bad], vec[bad])
         a2, p2, e2 = _from_basis(m[bad], _complete(q), rule)
-        ok = (filled == 2 * k) & (e2 <= tol)
+        # _from_basis measures the error in the basis, which is right only for an orthonormal one: an
+        # unpaired eigenvalue −1 (a reflection block, fed by GA's Schur step on a block that is not
+        # invariant) left a zero partner vector, accepted with a wrong error (found by
+        # tests/property/test_validity.py)
+        ok = (filled == 2 * k) & (e2 <= tol) & (_gram_defect(q) <= base)
         angles[bad[ok]], planes[bad[ok]], err[bad[ok]] = a2[ok], p2[ok], e2[ok]
         for j in bad[~ok]:
             angles[j], planes[j], _ = schur_one(m[j], rule)
@@ -1057,6 +1064,12 @@ def _deflated_basis(m, lam, vec):
         q[pick[take], :, slot[take] + 1] = v[take]
         filled += 2 * take
     return q, filled
+
+
+def _gram_defect(q):
+    """``‖QᵀQ − I‖_F`` of the columns of ``q`` (b, n, c)."""
+    gram = np.swapaxes(q, 1, 2) @ q - np.eye(q.shape[-1])
+    return np.sqrt(np.einsum("bij,bij->b", gram, gram))
 
 
 def _project(q, x):

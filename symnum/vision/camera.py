@@ -38,8 +38,11 @@ class Intrinsics:
     alpha_u, alpha_v, theta, u0, v0 : ndarray
         NaN where not valid.
     valid : ndarray of bool
+        Also :attr:`mask` (the name every batched symnum result uses).
     reason : ndarray of str
         "" when valid, else why not ("not positive definite" — the "*" of Table 2.3 —, "not finite").
+    residual : ndarray or None
+        ``‖A Aᵀ − K‖_F / ‖K‖_F`` of the decoding (K scaled to K33 = 1); NaN where not valid.
 
     Examples
     --------
@@ -55,6 +58,12 @@ class Intrinsics:
     v0: np.ndarray
     valid: np.ndarray
     reason: np.ndarray
+    residual: np.ndarray = None
+
+    @property
+    def mask(self):
+        """True where K is a camera (:attr:`valid`)."""
+        return self.valid
 
     def as_tuple(self):
         return self.alpha_u, self.alpha_v, self.theta, self.u0, self.v0
@@ -146,7 +155,12 @@ def intrinsics_from_K(K):
     reason = np.where(~finite, "not finite", np.where(~positive, "not positive definite", ""))
     valid = finite & positive
     out = [np.where(valid, v, np.nan) for v in (alpha_u, alpha_v, theta, u0, v0)]
-    return Intrinsics(*out, valid, reason)
+    with np.errstate(all="ignore"):
+        A = intrinsic_matrix(*out)
+        residual = np.linalg.norm(A @ np.swapaxes(A, -1, -2) - K, axis=(-2, -1)) / np.linalg.norm(
+            K, axis=(-2, -1)
+        )
+    return Intrinsics(*out, valid, reason, np.where(valid, residual, np.nan))
 
 
 THESIS_INTRINSICS = tuple(float(v) for v in intrinsics_from_K(K_from_vector(THESIS_K)).as_tuple())

@@ -93,6 +93,7 @@ class BoxCalibration:
     converged : ndarray of bool
         The refinement stopped on a tolerance (not on the evaluation budget).
     valid : ndarray of bool
+        Also :attr:`mask` (the name every batched symnum result uses); :attr:`residual` is ``r2``.
     reason : ndarray of str
         "" when valid, else why there is no camera ("vanishing point at infinity", "non-positive f²",
         "collinear vanishing points", "not finite", "no labelling gives a camera").
@@ -114,6 +115,16 @@ class BoxCalibration:
     converged: np.ndarray
     valid: np.ndarray
     reason: np.ndarray
+
+    @property
+    def mask(self):
+        """True where the instance gives a camera (:attr:`valid`)."""
+        return self.valid
+
+    @property
+    def residual(self):
+        """r₂, the sum of squared image distances after the refinement (NaN where not valid)."""
+        return self.r2
 
     def matrix(self):
         """K = [[f, 0, u_0], [0, f, v_0], [0, 0, 1]] of the refined camera (NaN where not valid)."""
