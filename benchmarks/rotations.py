@@ -16,9 +16,19 @@ re-implementation of that code, labelled "clifford algorithm, symnum re-implemen
 a matrix), the worst error with each factor taken as one planar rotation (what ``decompose().error``
 measures), and the same two without the refusal (``det_check=False``). There is no external baseline for the
 rotor exp/log of :mod:`symnum.rotations.logexp` (timed last, against scipy.linalg.expm/logm).
+
+Issue 20: the GA route with its data-driven grouping (``decompose(r)``, β from the data, refined, checked
+and redone where the noise does not explain the error) beside today's code (``--baseline``, default
+``/work/baseline``; its ``symnum/rotations`` is loaded under another name, so that both run in one process,
+interleaved): its default β = 15° (wrong on most exact rotations with angles uniform in (−π, π)) and its
+β = 0. Ratios are ours / baseline per round, in CPU time (``time.process_time``). ``--adaptive-only`` runs
+that section alone.
 """
 
 import argparse
+import importlib.util
+import os
+import sys
 import time
 import warnings
 
@@ -148,6 +158,75 @@ def interleaved(funcs, repeat):
     return {name: np.array(t) for name, t in times.items()}
 
 
+def load_baseline(root):
+    """``symnum.rotations.decompose`` of the checkout at ``root``, imported as ``baseline_rotations``."""
+    package = os.path.join(root, "symnum", "rotations")
+    if not os.path.isdir(package):
+        return None
+    name = "baseline_rotations"
+    spec = importlib.util.spec_from_file_location(
+        name, os.path.join(package, "__init__.py"), submodule_search_locations=[package]
+    )
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def cpu_interleaved(funcs, repeat):
+    """CPU seconds of ``repeat`` rounds, every function once per round, as ``{name: array}``."""
+    times = {name: [] for name in funcs}
+    for _ in range(repeat):
+        for name, func in funcs.items():
+            start = time.process_time()
+            func()
+            times[name].append(time.process_time() - start)
+    return {name: np.array(t) for name, t in times.items()}
+
+
+def adaptive_vs_baseline(dims, count, repeat, root):
+    """The GA route with the data-driven grouping against today's GA (β = 15° default, and β = 0)."""
+    base = load_baseline(root)
+    print(
+        f"\nGA with the data-driven beta (issue 20) vs today's code at {root}; {count} rotations per n"
+        " and kind,"
+    )
+    print(
+        f"{repeat} interleaved rounds, CPU us per rotation (median); ratio = ours / today's, median over"
+        " rounds"
+    )
+    if base is None:
+        print(f"  baseline not found at {root}: pass --baseline DIR")
+        return
+    rng = np.random.default_rng(20)
+    print(
+        f"{'n':>3} {'kind':<8} {'ours us':>8} {'today b=15':>10} {'ratio':>6} {'today b=0':>10} {'ratio':>6}"
+        f" {'ours worst err':>14} {'masked':>6} {'b=15 worst':>10} {'b=15 >1e-8':>10}"
+    )
+    for n in dims:
+        cases = {
+            "haar": random_rotations(n, count, rng),
+            "uniform": random_rotations(n, count, rng, angles=rng.uniform(-np.pi, np.pi, (count, n // 2))),
+        }
+        for kind, r in cases.items():
+            funcs = {
+                "ours": lambda r=r: decompose(r, "ga"),
+                "b15": lambda r=r: base.decompose(r, "ga"),
+                "b0": lambda r=r: base.decompose(r, "ga", beta=0),
+            }
+            for f in funcs.values():
+                f()  # warm up (imports, caches)
+            t = cpu_interleaved(funcs, repeat)
+            ours = decompose(r, "ga")
+            old = base.decompose(r, "ga").error
+            us = {k: 1e6 * np.median(v) / count for k, v in t.items()}
+            print(
+                f"{n:>3} {kind:<8} {us['ours']:8.2f} {us['b15']:10.2f} {np.median(t['ours'] / t['b15']):6.2f}"
+                f" {us['b0']:10.2f} {np.median(t['ours'] / t['b0']):6.2f} {ours.error.max():14.1e}"
+                f" {int((~ours.mask).sum()):>6} {old.max():10.1e} {(old > 1e-8).mean():10.1%}"
+            )
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--count", type=int, default=10_000)
@@ -159,7 +238,12 @@ def main():
     )
     parser.add_argument("--dims", type=int, nargs="+", default=[4, 8, 12])
     parser.add_argument("--repeat", type=int, default=7, help="interleaved timing rounds per n")
+    parser.add_argument("--baseline", default="/work/baseline", help="checkout of today's code (issue 20)")
+    parser.add_argument("--adaptive-only", action="store_true", help="only the issue-20 section")
     args = parser.parse_args()
+    if args.adaptive_only:
+        adaptive_vs_baseline(args.dims, args.count, args.repeat, args.baseline)
+        return
     rng = np.random.default_rng(0)
     print(
         f"{args.count} Haar rotations per n, {args.repeat} interleaved rounds; us per rotation"
@@ -244,6 +328,7 @@ def main():
                 cells.append("target " + ("met" if ours <= 1e-12 else "NOT met"))
             print(f"{n:>3} " + "  ".join(cells))
     logexp_timings(args.dims, min(args.count, 1000))
+    adaptive_vs_baseline(args.dims, args.count, args.repeat, args.baseline)
 
 
 def logexp_timings(dims, count):

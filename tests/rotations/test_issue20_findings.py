@@ -69,3 +69,41 @@ def test_refined_planes_stay_orthonormal_near_pi_with_noise():
         assert np.abs(w @ w.T - np.eye(4)).max() <= 1e-14
         assert d.commutator_error() <= 1e-13
         assert abs(d.error - np.linalg.norm(NEAR_PI_NOISY - d.reconstruct())) <= 1e-14
+
+
+# --- the issue's check: default GA exact on exact rotations, uniform and clustered angles -------------
+
+QUICK, FULL = 300, 10_000
+
+
+def _issue_cases(n, count, seed):
+    """Angles uniform in (−π, π), and clustered: a random start plus gaps log-uniform in [1e-3, 1e-1]."""
+    rng = np.random.default_rng(seed)
+    k = n // 2
+    q = haar_rotations(n, count, rng)
+    uniform = rng.uniform(-np.pi, np.pi, (count, k))
+    gaps = 10.0 ** rng.uniform(-3, -1, (count, k))
+    clustered = rng.uniform(-np.pi, np.pi, (count, 1)) + np.cumsum(gaps, 1) * rng.choice([-1, 1], (count, 1))
+    clustered = (clustered + np.pi) % (2 * np.pi) - np.pi
+    return {"uniform": rotations_from_angles(uniform, q), "clustered": rotations_from_angles(clustered, q)}
+
+
+def _check_issue(n, count, seed):
+    for kind, r in _issue_cases(n, count, seed).items():
+        d = decompose(r, "ga")
+        true = np.linalg.norm(r - d.reconstruct(), axis=(-2, -1))
+        # ≤ 1e-12, or masked with its reason (none is, in practice: the worst measured is 1.5e-13)
+        assert np.all((true <= 1e-12) | (~d.mask & (d.reason != ""))), (kind, true.max())
+        assert np.all(true[d.mask] <= d.tolerance[d.mask] + 1e-14 * n), kind
+        assert d.mask.mean() >= 0.999, (kind, d.mask.mean())
+
+
+@pytest.mark.parametrize("n", range(3, 16))
+def test_default_ga_exact_on_uniform_and_clustered_angles(n):
+    _check_issue(n, QUICK, 1000 + n)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n", range(3, 16))
+def test_default_ga_exact_on_uniform_and_clustered_angles_full(n):
+    _check_issue(n, FULL, 2000 + n)
