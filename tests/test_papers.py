@@ -1,4 +1,5 @@
-"""The main job on the real papers/ folder: every registered item runs, every exact item passes.
+"""The main job on the real papers/ folder: every registered item runs, no check fails whatever the item's
+kind, and every documented difference is listed in the summary.
 
 Run through the installed `symnum` entry point, as the README's main-job command does.
 """
@@ -36,8 +37,11 @@ def test_symnum_reproduce_all_quick(tmp_path):
     assert done.returncode == 0, done.stdout + done.stderr
     items = json.loads(report.read_text())["items"]
     assert items, "no item is registered"
-    assert all(it["verdict"] == "pass" for it in items if it["kind"] == "exact"), done.stdout
-    assert all(it["verdict"] != "error" for it in items), done.stdout
+    assert all(it["verdict"] == "pass" for it in items), done.stdout
+    known = [(it["id"], c["name"]) for it in items for c in it["checks"] if c["status"] == "known"]
+    assert known, "the theses' known differences are documented, not hidden"
+    summary = done.stdout[done.stdout.index("known differences (expected_difference") :]
+    assert all(f"{i} {name}: " in summary for i, name in known)
     assert "richard2011:fig-1.4" in done.stdout
     assert (PAPERS / "richard2011" / "out" / "fig-1.4.png").stat().st_size > 0
 
