@@ -4,7 +4,9 @@
   axis–angle, rotation vector, the 12 Euler sequences, rotor), batched, active convention.
 - Decomposition (ch. 2): :func:`decompose` with ``method="ga"`` (Alg. 1–3: SVD, LQI by β, planes,
   angles by contraction) or ``method="schur"`` (Alg. 4: real Schur form), on batches of ``n × n``
-  (near-)rotations, ``n ≤ 15``; :func:`lqi` (Alg. 1).
+  (near-)rotations, ``n ≤ 15``; :func:`lqi` (Alg. 1). By default the GA route's β follows the data
+  (:func:`noise_beta`); every :class:`Decomposition` carries ``error``, ``mask`` (True = within
+  ``tolerance``, what the input's noise and the rounding explain) and ``reason``.
 - Isoclinic decomposition (ch. 2 §5, Theorem 9 corrected): :func:`isoclinic_factors`.
 - Rotor exponential and logarithm of any bivector (ch. 1 §1.2 Prop. 3, the invariant decomposition), exact,
   mpmath or float: :func:`bivector_split`, :func:`rotor_exp`, :func:`rotor_log`.
@@ -24,8 +26,8 @@ Examples
 >>> from symnum.rotations import decompose, random_rotations
 >>> R = random_rotations(5, 100, np.random.default_rng(0))
 >>> d = decompose(R, "schur")
->>> d.angles.shape, d.planes.shape, bool(d.error.max() < 1e-12)
-((100, 2), (100, 2, 2, 5), True)
+>>> d.angles.shape, d.planes.shape, bool(d.error.max() < 1e-12), bool(d.mask.all())
+((100, 2), (100, 2, 2, 5), True, True)
 """
 
 from ._validate import NotARotationError, as_rotations
@@ -34,6 +36,7 @@ from .decompose import (
     contraction_angles,
     decompose,
     lqi,
+    noise_beta,
     plane_rotation,
     schur_angle,
     svd_angles,
@@ -60,6 +63,7 @@ __all__ = [
     "isoclinic_signs",
     "lqi",
     "matrix_to_quat",
+    "noise_beta",
     "plane_rotation",
     "property_9",
     "quat_to_euler_zyx",
