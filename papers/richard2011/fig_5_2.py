@@ -8,11 +8,20 @@ goes from (−7, 4) ∈ R_7 to (−8, 2). R_{β−1} shows no failure on our gri
 import numpy as np
 
 from symnum.digital import circle_batch, heun_circle, one_turn
-from symnum.digital.connectivity import adjacent, breaks, closes, in_square, violations
+from symnum.digital.connectivity import (
+    adjacent,
+    breaks,
+    closes,
+    in_square,
+    initial_arc_condition,
+    violations,
+)
 from symnum.digital.render import new_axes, plot_circle_with_squares
 from symnum.reproduce import item
 
 GRID_RADII = ["1", "4/5", "6/5", "2", "1/2", "37/10", "1/3", "7/4", "5"]  # spec §5.2
+#: Spec §5.2's grid for the corollaries: R = k/10 (k = 1..29), α, β ∈ 3..39.
+COROLLARY_GRID = [(f"{k}/10", a, b) for k in range(1, 30) for a in range(1, 40) for b in range(3, 40)]
 
 
 def failures_by_region(max_alpha, max_beta, scale="alpha", turns=3):
@@ -83,7 +92,22 @@ def compute(ctx):
         "beta_scale_counterexample_break": bool(
             21 in breaks(heun_circle(1, 1, 3, 22, scale="beta")).tolist()
         ),
+        "a_corollary_2": bool(initial_arc_condition(1, 25, 35, "heun")),
+        "a2_corollary_2": bool(initial_arc_condition(1, 24, 22, "heun")),
+        **corollary_2_counts(),
     }
+
+
+def corollary_2_counts():
+    """Corollary 2 of ch. 5 (Heun, αR < β − 2 ⇒ connected initial arc) on the spec's grid, through
+    initial_arc_condition: its violations, and how many cases it covers."""
+    inside = [c for c in COROLLARY_GRID if initial_arc_condition(*c, "heun")]
+    broken = 0
+    for beta in sorted({b for _, _, b in inside}):
+        cases = [(r, a) for r, a, b in inside if b == beta]
+        pts = circle_batch([r for r, _ in cases], [a for _, a in cases], beta, 1, "alpha", "heun")
+        broken += int((np.abs(pts[1] - pts[0]).max(axis=1) > 1).sum())
+    return {"corollary_2_violations": broken, "corollary_2_cases": len(inside)}
 
 
 if __name__ == "__main__":
