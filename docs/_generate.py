@@ -30,13 +30,13 @@ def version():
     return getattr(symnum, "__version__", "0.1.0")
 
 
-def write_all(out):
+def write_all(out, quick=False):
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     api(out / "api")
     reproduce_page(out / "reproduce.md")
     errata_page(out / "errata.md")
-    corpus_page(out / "corpus.md")
+    corpus_page(out / "corpus.md", methods=("wu",) if quick else None)
     notebooks(out / "notebooks")
 
 
@@ -69,8 +69,12 @@ def api(out):
     _write(out / "index.rst", "\n".join(index) + "\n")
 
 
+def _plain(o):
+    return dataclasses.asdict(o) if dataclasses.is_dataclass(o) else str(o)
+
+
 def _cell(value, width=80):
-    text = json.dumps(value, ensure_ascii=False) if not isinstance(value, str) else value
+    text = value if isinstance(value, str) else json.dumps(value, ensure_ascii=False, default=_plain)
     text = text.replace("|", "\\|").replace("\n", " ")
     return text if len(text) <= width else text[: width - 1] + "…"
 
@@ -129,38 +133,42 @@ def _shift_heading(line, shift):
     return "#" * max(2, min(level + shift, 2 + (level > 1))) + line[level:]
 
 
-def _corpus_key():
-    from symnum.proving.runner import METHODS, corpus_paths
+def _corpus_key(methods):
+    from symnum.proving.runner import corpus_paths
 
     h = hashlib.sha256()
-    for p in sorted((ROOT / "symnum" / "proving").glob("*.py")) + sorted(corpus_paths()):
+    sources = sorted((ROOT / "symnum" / "proving").glob("*.py")) + sorted(
+        (ROOT / "symnum" / "polys").glob("*.py")
+    )
+    for p in sources + sorted(corpus_paths()):
         h.update(p.read_bytes())
-    h.update(",".join(METHODS).encode())
+    h.update(",".join(methods).encode())
     return h.hexdigest()[:16]
 
 
-def corpus_page(path, timeout=10.0):
+def corpus_page(path, timeout=10.0, methods=None):
     from symnum.proving.runner import METHODS, method_summary, run_corpus
 
-    cache = ROOT / "docs" / "_build" / ".corpus-cache" / f"{_corpus_key()}.json"
+    methods = tuple(methods or METHODS)  # the statements below are proved by these, in this build
+    cache = ROOT / "docs" / "_build" / ".corpus-cache" / f"{_corpus_key(methods)}.json"
     if cache.exists():
         rows = json.loads(cache.read_text())
     else:
-        rows = run_corpus(METHODS, timeout)
+        rows = run_corpus(methods, timeout)
         cache.parent.mkdir(parents=True, exist_ok=True)
         cache.write_text(json.dumps(rows))
-    lines = ["# Theorem corpus: every statement, every method", "",
+    lines = ["# Theorem corpus", "",
              f"The statements shipped in `symnum/proving/corpus/` proved by each method with a {timeout:g} s "
              "CPU budget (`symnum prove --corpus`), regenerated with the documentation. `expect` is the "
              "statement's truth: a `proved` false statement would be a bug.", ""]  # fmt: skip
     lines += ["| method | proved | disproved | unknown | timeout | median s |", "|---|---|---|---|---|---|"]
-    for m in METHODS:
+    for m in methods:
         s = method_summary(rows, m)
         lines.append(f"| {m} | {s['proved']} | {s['disproved']} | {s['unknown']} | {s['timeout']} | "
                      f"{s['median_seconds']:.3f} |")  # fmt: skip
-    lines += ["", "| statement | expect | " + " | ".join(METHODS) + " |", "|---|---|" + "---|" * len(METHODS)]
+    lines += ["", "| statement | expect | " + " | ".join(methods) + " |", "|---|---|" + "---|" * len(methods)]
     for r in rows:
-        cells = [f"{r['methods'][m]['status']} ({r['methods'][m]['seconds']:.2f} s)" for m in METHODS]
+        cells = [f"{r['methods'][m]['status']} ({r['methods'][m]['seconds']:.2f} s)" for m in methods]
         lines.append(f"| {r['name']} | {str(r['expect']).lower()} | " + " | ".join(cells) + " |")
     _write(path, "\n".join(lines) + "\n")
 

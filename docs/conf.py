@@ -6,6 +6,7 @@ their printed values and tolerances, the errata, the proving corpora's results, 
 (copied from ``notebooks/``, executed by MyST-NB with a cache).
 """
 
+import os
 import sys
 from pathlib import Path
 
@@ -27,8 +28,17 @@ extensions = [
     "sphinx.ext.mathjax",
 ]
 
+#: SYMNUM_DOCS_QUICK=1 (the browser test's build): notebooks and guide pages are rendered without running
+#: them, and the corpus page proves with Wu only; everything else is built as in the full site
+QUICK = os.environ.get("SYMNUM_DOCS_QUICK") == "1"
+# the notebooks' small matrices: one BLAS thread each (several threads on a shared machine are much slower);
+# the executing kernels inherit this environment
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+os.environ.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
+
 # MyST-NB: notebooks executed at build time, cached between builds; a failing cell fails the build
-nb_execution_mode = "cache"
+nb_execution_mode = "off" if QUICK else "cache"
 nb_execution_cache_path = str(DOCS / "_build" / ".jupyter_cache")
 nb_execution_timeout = 600
 nb_execution_raise_on_error = True
@@ -52,6 +62,8 @@ html_theme_options = {
     "icon_links": [],
 }
 html_static_path = []
+# an explicit light/dark default: with none the theme logs a console error on a fresh browser profile
+html_context = {"default_mode": "light"}
 
 
 def _literal_bars(app, what, name, obj, options, lines):
@@ -60,13 +72,14 @@ def _literal_bars(app, what, name, obj, options, lines):
     Escape the bars outside inline literals and outside table rows, so they print as written.
     """
     for i, line in enumerate(lines):
-        if "|" not in line or line.lstrip().startswith(("|", "+")):
-            continue
+        stripped = line.lstrip()
+        if "|" not in line or stripped.startswith(("| ", "+-", "+=")) or stripped == "|":
+            continue  # a table row or a line block, where the bars are markup
         parts = line.split("``")
         parts[::2] = [part.replace("|", "\\|") for part in parts[::2]]
         lines[i] = "``".join(parts)
 
 
 def setup(app):
-    _generate.write_all(DOCS / "generated")
+    _generate.write_all(DOCS / "generated", quick=QUICK)
     app.connect("autodoc-process-docstring", _literal_bars)
