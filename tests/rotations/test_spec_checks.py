@@ -195,8 +195,7 @@ def test_check_17_statistical_ga_error_and_trends():
     errors = [fig_3_3_task(np.random.default_rng(n), n, 3, count=100, vectors=100)["ga"] for n in (2, 4, 8)]
     assert errors[0] < errors[1] < errors[2]
     betas = [0, 2, 5, 10, 15, 30, 50]
-    curve = np.array(
-        list(beta_task(np.random.default_rng(1), 4, 3, betas, count=300, vectors=100).values())
-    )  # uniform angles
+    sweep = beta_task(np.random.default_rng(1), 4, 3, betas, count=300, vectors=100)  # uniform angles
+    curve = np.array([sweep[f"beta_{b:g}"] for b in betas])  # the means (the task also reports spreads)
     best = int(np.argmin(curve))
     assert 0 < best < len(betas) - 1 and curve[0] > curve[best] and curve[-1] > curve[best]  # U-shaped
