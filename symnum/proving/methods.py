@@ -360,8 +360,9 @@ def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
 
     Every chain element is solved numerically in construction order at `n` random complex instances of
     the parameters, both roots of each quadratic element being followed (``2^k`` branches); a branch
-    "holds" when every conclusion is below ``tol`` times the size of its terms at every instance.
-    Returns the branch as ``{variable: "+" or "-"}`` (the sign of the square root), or None.
+    "holds" at an instance when every conclusion is below ``tol`` times the size of its terms there.
+    Returns a branch that holds at the first instance as ``{variable: "+" or "-"}`` (the sign of the
+    square root) when every instance has one, or None (then no component carries the conclusion).
 
     Examples
     --------
@@ -409,10 +410,13 @@ def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
         out = np.broadcast_to(np.asarray(out, dtype=complex), (size, 2 * len(m.conclusions)))
         k = len(m.conclusions)
         ok = np.all(np.abs(out[:, :k]) <= tol * np.abs(out[:, k:]), axis=1).reshape(len(branches), n)
-    good = np.flatnonzero(ok.all(axis=1))
-    if not len(good):
+    # per instance: the principal square root of a complex instance does not follow one component from
+    # one instance to the next (√(3x²) is ±√3·x with the sign of Re x), so a branch may differ between
+    # instances; the conclusion fails on every component only if some instance has no branch at all
+    if not ok.any(axis=0).all():
         return None
-    return {str(v): "+-"[int(branches[good[0]][i])] for i, v in enumerate(quad)}
+    first = int(np.flatnonzero(ok[:, 0])[0])
+    return {str(v): "+-"[int(branches[first][i])] for i, v in enumerate(quad)}
 
 
 def evaluate(p, values, dps=50):
