@@ -170,6 +170,8 @@ def _facts(st):
 
     def line_points(arg):
         if isinstance(arg, Call) and arg.name == "line" and all(isinstance(a, str) for a in arg.args):
+            if arg.args[0] == arg.args[1]:
+                raise NotSupported(f"degenerate construction: the points of {arg} differ fails identically")
             return arg.args
         raise NotSupported("the binomial method needs lines given as line(P, Q) of named points")
 
@@ -184,6 +186,9 @@ def _facts(st):
             col += [(step.name, *line_points(a)) for a in c.args]
         elif c.name == "midpoint":
             args = _named(step, c.args)
+            if args[0] == args[1]:
+                text = f"the points of midpoint {step.name} differ"
+                raise NotSupported(f"degenerate construction: {text} fails identically")
             col.append((step.name, *args))
             mid.append((step.name, *args))
         else:
@@ -215,6 +220,8 @@ def random_instance(st, seed=7):
             pts[step.name] = (number(), number())
         elif c.name == "on_line":
             (ax, ay), (bx, by) = (pts[p] for p in c.args[0].args)
+            if (ax, ay) == (bx, by):
+                raise NotSupported(f"degenerate construction: the line of {step.name} has two equal points")
             t = number()
             pts[step.name] = (ax + t * (bx - ax), ay + t * (by - ay))
         elif c.name == "intersection":
