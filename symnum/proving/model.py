@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from numbers import Rational
 
+import flint
 import sympy
 
 from symnum._sympy import as_sympy
@@ -133,6 +134,9 @@ class CoordinateModel:
         Polynomials of the ``assume`` and ``show`` predicates (conclusions: all must vanish).
     ndg : list of (PolyElement, str)
         Non-degeneracy conditions with their meaning.
+    branches : list of str
+        With a figure (``statement.figure``): the quadratic constructions whose root is rational over the
+        earlier ones on the figure's component, and the square roots they were written with.
     """
 
     ring: PolyRing = None
@@ -146,6 +150,7 @@ class CoordinateModel:
     ndg: list = field(default_factory=list)
     quadratic: bool = False
     free_points: list = field(default_factory=list)
+    branches: list = field(default_factory=list)
 
     @property
     def hypotheses(self):
@@ -233,12 +238,14 @@ class CoordinateBackend(_Vectors):
         The first free point at the origin, the second on the x-axis.
     """
 
-    def __init__(self, field, normalize=True):
+    def __init__(self, field, normalize=True, figure=None):
         self.field, self.ring = field, field.ring
         self.model = CoordinateModel(ring=field.ring)
         self.normalize = normalize
         self._one = self.ring.ctx.constant(1)
         self._numbers = {}
+        # the figure's component (figure: every variable's value on the figure, see figure_values)
+        self.branch = _FigureBranch(self, figure) if figure is not None else None
 
     def constant(self, c):
         """A scalar of the field: field elements pass, exact numbers (int, Fraction, SymPy) convert."""
@@ -315,8 +322,14 @@ class CoordinateBackend(_Vectors):
         if num.degrees()[self.ring.index(t)] < 2:
             raise DegenerateConstruction(f"{name}: {', '.join(why for _, why in ndg) or 'no intersection'}")
         qc, qb, qa = (self.ring._new(p) for p in coeffs[:3])
-        self._add(t, self.ring._new(num), qa, f"parameter of {name} (quadratic)", QuadraticRoot(qa, qb, qc))
-        self.model.quadratic = True
+        linear = self.branch.root(t, qa, qb, qc) if self.branch is not None else None
+        if linear is not None:  # rational over the earlier roots on the figure's component
+            poly, initial, value = linear
+            self._add(t, poly, initial, f"parameter of {name} (the figure's root)", value)
+        else:
+            root = QuadraticRoot(qa, qb, qc)
+            self._add(t, self.ring._new(num), qa, f"parameter of {name} (quadratic)", root)
+            self.model.quadratic = True
         return self.define(name, self.add(base, self.scale(direction, T)), ndg)
 
     def _add(self, var, poly, initial, why, explicit):
@@ -335,6 +348,211 @@ class CoordinateBackend(_Vectors):
                 raise DegenerateConstruction(f"degenerate construction: {text} fails identically")
             if not num.raw.is_constant():
                 self.model.ndg.append((num, text))
+
+
+class _TooBig(Exception):
+    """A rational function past the size the figure's branch test works with."""
+
+
+class _FigureBranch:
+    """The figure's component of the quadratic constructions (AlphaGeometry: the figure decides the branch).
+
+    Each quadratic ``a t² + b t + c`` has the root ``t = (−b + √D) / 2a``, D = b² − 4ac. Its discriminant,
+    written in the free parameters u (the coordinates substituted), is compared with those of the
+    earlier quadratics by its *square class* — the irreducible factors over ℤ[u] (and the primes and the
+    sign of its content) of odd multiplicity. When the class is a product of earlier ones (over 𝔽₂), the
+    tower ℚ(u)(√D_1, …, √D_k) already holds √D = ±ρ·∏√D_j with ρ ∈ ℚ(u) (and ``√D_j = 2a_j t_j + b_j``):
+    the quadratic splits there, and t is rational in the earlier roots — the sign ± is the one the
+    figure takes (its component). An empty class (D a square in ℚ(u)) is the split over ℚ(u).
+    Discriminants that involve an earlier root, and larger ones than :data:`LIMIT` terms, are left as
+    they are (the quadratic stays, both roots).
+    """
+
+    LIMIT = 4000
+
+    def __init__(self, backend, figure):
+        self.b, self.figure = backend, figure
+        self.ring = backend.ring
+        self._forms = {}
+        self._generators = []  # (factorisation of N·D, D, δ = 2a t + b) of the independent roots
+
+    # the discriminant in the free parameters ---------------------------------------------------------
+    def _form_of_var(self, i):
+        hit = self._forms.get(i)
+        if hit is None:
+            var = sympy.Symbol(self.ring.names[i])
+            value = self.b.model.explicit.get(var)
+            if not isinstance(value, FracElement):  # a parameter or a root: itself
+                hit = FracElement(self.b.field, self.ring.ctx.gen(i), self.b._one)
+            else:
+                hit = self._form(value.num) / self._form(value.den)
+            self._forms[i] = hit
+        return hit
+
+    def _form(self, raw):
+        """`raw` with every dependent variable of a rational construction replaced by its value in the
+        free parameters (and the roots left quadratic): one common denominator, one gcd."""
+        explicit = self.b.model.explicit
+        degrees = raw.degrees()
+        deps = [self.ring.index(v) for v in self.b.model.variables
+                if degrees[self.ring.index(v)] > 0 and isinstance(explicit.get(v), FracElement)]  # fmt: skip
+        if raw.is_zero() or not deps:
+            return FracElement(self.b.field, raw, self.b._one)
+        forms = {i: self._form_of_var(i) for i in deps}
+        top = {i: degrees[i] for i in deps}
+        ctx = self.ring.ctx
+        powers = {}
+
+        def power(p, i, e):
+            key = (p, i, e)
+            if key not in powers:
+                base = forms[i].num if p == "n" else forms[i].den
+                powers[key] = base ** int(e)
+            return powers[key]
+
+        num = ctx.from_dict({})
+        for mono, c in raw.terms():
+            rest = list(mono)
+            for i in deps:
+                rest[i] = 0
+            term = ctx.from_dict({tuple(rest): c})
+            for i in deps:
+                e = int(mono[i])
+                term = term * power("n", i, e) * power("d", i, top[i] - e)
+            num += term
+            if len(num) > self.LIMIT:
+                raise _TooBig()
+        den = ctx.constant(1)
+        for i in deps:
+            den = den * power("d", i, top[i])
+        return FracElement(self.b.field, num, den)
+
+    def _roots_in(self, raw):
+        """True when `raw` (a discriminant in the free parameters) involves a root left quadratic."""
+        degrees = raw.degrees()
+        explicit = self.b.model.explicit
+        return not raw.is_zero() and any(degrees[self.ring.index(v)] > 0 for v in self.b.model.variables
+                                         if not isinstance(explicit.get(v), FracElement))  # fmt: skip
+
+    # numbers at the figure ---------------------------------------------------------------------------
+    def _at(self, raw):
+        values = [self.figure.get(n, 0.0) for n in self.ring.names]
+        total = 0.0
+        for mono, c in raw.terms():
+            term = float(c)
+            for v, e in zip(values, mono, strict=True):
+                if e:
+                    term *= v ** int(e)
+            total += term
+        return total
+
+    # the root --------------------------------------------------------------------------------------
+    def root(self, t, qa, qb, qc):
+        """``(poly, initial, value)`` of t linear over the earlier roots, or None (t stays quadratic)."""
+        a, b, c = qa.raw, qb.raw, qc.raw
+        delta = 2 * a * self.ring.ctx.gen(self.ring.index(t)) + b
+        try:
+            disc = self._form(b * b - 4 * a * c)
+        except _TooBig:
+            return None
+        if disc.is_zero() or self._roots_in(disc.num) or self._roots_in(disc.den):
+            return None
+        fac = _factorisation(disc.num * disc.den)
+        combo = _in_span(fac, [g[0] for g in self._generators])
+        if combo is None:
+            self._generators.append((fac, disc.den, delta))
+            return None
+        # √D = ρ'·∏√(N_j D_j) / D  with ρ'² = N D / ∏ N_j D_j, and √(N_j D_j) = D_j δ_j on the tower
+        exps = dict((k, e) for k, (_, e) in fac.items())
+        bases = {k: base for k, (base, _) in fac.items()}
+        sqrt_d = FracElement(self.b.field, self.b._one, disc.den)
+        for j in combo:
+            gfac, gden, gdelta = self._generators[j]
+            for k, (base, e) in gfac.items():
+                exps[k] = exps.get(k, 0) - e
+                bases[k] = base
+            sqrt_d = sqrt_d * FracElement(self.b.field, gden * gdelta, self.b._one)
+        rho = _power_product(self.b, bases, exps) * sqrt_d
+        t_fig = self.figure.get(str(t))
+        if t_fig is None:
+            return None
+        best = None
+        for sign in (1, -1):  # t = (−b + ±√D) / 2a, the sign of the figure's root
+            num = -(rho.den * b) + sign * rho.num
+            den = 2 * a * rho.den
+            value_den = self._at(den)
+            if value_den == 0:
+                continue
+            err = abs(self._at(num) / value_den - t_fig)
+            if best is None or err < best[0]:
+                best = (err, sign, num, den)
+        if best is None or best[0] > 1e-6 * max(1.0, abs(t_fig)):
+            return None
+        _, sign, num, den = best
+        gen = self.ring.ctx.gen(self.ring.index(t))
+        poly = den * gen - num
+        value = FracElement(self.b.field, num, den)
+        roots = ", ".join(str(self._generators[j][2]) for j in combo) or "none"
+        self.b.model.branches.append(
+            f"{t}: √disc = {'+' if sign > 0 else '−'}ρ·∏ over the earlier roots (2a t + b = {roots}): "
+            "rational on the figure's component"
+        )
+        return self.ring._new(poly), self.ring._new(den), value
+
+
+def _factorisation(poly):
+    """``{key: (base, exponent)}``: irreducible factors over ℤ, the primes of the content and its sign."""
+    content, factors = poly.factor()
+    out = {}
+    if content < 0:
+        out["-1"] = (-1, 1)
+        content = -content
+    for p, e in flint.fmpz(int(content)).factor():
+        out[f"#{p}"] = (int(p), int(e))
+    for f, e in factors:
+        out[str(f)] = (f, int(e))
+    return out
+
+
+def _odd(fac):
+    return {k for k, (_, e) in fac.items() if e % 2}
+
+
+def _in_span(fac, generators):
+    """Indices of earlier square classes whose product is the class of `fac` (𝔽₂ elimination), or None."""
+    target = _odd(fac)
+    vectors = [(_odd(g), {j}) for j, g in enumerate(generators)]
+    basis = []  # (pivot key, set of keys, combination)
+    for vec, comb in vectors:
+        vec, comb = set(vec), set(comb)
+        for pivot, bvec, bcomb in basis:
+            if pivot in vec:
+                vec ^= bvec
+                comb ^= bcomb
+        if vec:
+            basis.append((min(vec), vec, comb))
+    vec, comb = set(target), set()
+    for pivot, bvec, bcomb in basis:
+        if pivot in vec:
+            vec ^= bvec
+            comb ^= bcomb
+    return sorted(comb) if not vec else None
+
+
+def _power_product(backend, bases, exps):
+    """``∏ base^(e/2)`` (every e even; the sign −1 dropped: it is the ± of the root) as a field element."""
+    out = FracElement(backend.field, backend._one, backend._one)
+    ctx = backend.ring.ctx
+    for k, e in exps.items():
+        if e == 0 or k == "-1":
+            continue
+        if e % 2:
+            raise ArithmeticError(f"odd exponent of {k} in a square")
+        base = bases[k]
+        base = ctx.constant(base) if isinstance(base, int) else base
+        f = FracElement(backend.field, base, backend._one)
+        out = out * f ** (e // 2) if e > 0 else out / f ** (-e // 2)
+    return out
 
 
 class FloatBackend(_Vectors):
@@ -477,8 +695,15 @@ class Builder:
         return b.define(name, vec, ndg)
 
     # lines and circles -----------------------------------------------------------------------------
+    def _distinct(self, a, c, text):
+        """A construction on two points that are equal for every instance (``midpoint(A, A)``, a line
+        through one point twice) is degenerate: reported before anything divides by 0."""
+        u = self.b.sub(c, a)
+        self._check([(self.b.dot(u, u), text)])
+
     def _line(self, p, q):
         a, c = self.value(p), self.value(q)
+        self._distinct(a, c, f"the points of line({p}, {q}) differ")
         return Line(a, self.b.sub(c, a), f"({p}{q})")
 
     def _parallel(self, p, line):
@@ -491,6 +716,7 @@ class Builder:
 
     def _bisector(self, p, q):
         a, c = self.value(p), self.value(q)
+        self._distinct(a, c, f"the points of bisector({p}, {q}) differ")
         mid = self.b.scale(self.b.add(a, c), HALF)
         return Line(mid, self.b.J(self.b.sub(c, a)), f"perpendicular bisector of {p}{q}")
 
@@ -499,7 +725,9 @@ class Builder:
         return Line(a, self.b.J(self.b.sub(a, c.centre)), f"tangent at {p}")
 
     def _circle(self, o, a):
-        return Circle(self.value(o), self.value(a), f"circle({o}, {a})")
+        centre, through = self.value(o), self.value(a)
+        self._distinct(centre, through, f"the centre and the point of circle({o}, {a}) differ")
+        return Circle(centre, through, f"circle({o}, {a})")
 
     def _circle3(self, p, q, r):
         name = f"_{next(self._hidden)}"
@@ -523,6 +751,7 @@ class Builder:
         return b.add(l1.base, b.scale(l1.direction, t)), ndg
 
     def _midpoint(self, name, a, c):
+        self._distinct(a, c, f"the points of midpoint {name} differ")
         return self.b.scale(self.b.add(a, c), HALF), []
 
     def _centroid(self, name, a, c, d):
@@ -571,6 +800,7 @@ class Builder:
         return b.add(circle.centre, b.add(b.scale(radius, cos), b.scale(b.J(radius), sin))), []
 
     def _ratio(self, name, a, c, r):
+        self._distinct(a, c, f"the points of ratio {name} differ")
         return self.b.add(a, self.b.scale(self.b.sub(c, a), r)), []
 
     def _translate(self, name, a, p, q):
@@ -581,6 +811,27 @@ class Builder:
 
     def _rotate270(self, name, p, centre):
         return self.b.sub(centre, self.b.J(self.b.sub(p, centre))), []
+
+    def _similar(self, name, a, c, d, e, f):
+        """Q with triangle ACQ directly similar to DEF: ``A + (C − A)·(F − D)/(E − D)`` as complex numbers.
+
+        ``z·w/v = (⟨v, w⟩ z + det(v, w) J z) / ⟨v, v⟩`` for vectors read as complex numbers (the real and
+        imaginary parts of ``w·v̄``), so the point is rational in the coordinates.
+        """
+        b = self.b
+        z, v, w = b.sub(c, a), b.sub(e, d), b.sub(f, d)
+        den = b.dot(v, v)
+        ndg = self._check([(den, "the reference triangle has two equal vertices")])
+        turn = b.add(b.scale(z, b.dot(v, w)), b.scale(b.J(z), b.det(v, w)))
+        return b.add(a, b.scale(turn, b.divide(1, den))), ndg
+
+    def _quadratic_point(self, name, a, c, k2, k1, k0):
+        """``A + t(C − A)`` with ``k2 t² + k1 t + k0 = 0`` (exact numbers): an algebraic number such as
+        tan 15° = 2 − √3 (root of t² − 4t + 1) enters through its minimal polynomial, never as a float."""
+        b = self.b
+        ndg = self._check([(b.dot(b.sub(c, a), b.sub(c, a)), f"the points of {name} differ")])
+        return None, b.define_quadratic(name, a, b.sub(c, a), b.constant(k2), b.constant(k1), b.constant(k0),
+                                        ndg)  # fmt: skip
 
     def _centre(self, name, circle):
         return self.b.add(circle.centre, self.b.zero_vector()), []
@@ -750,6 +1001,8 @@ def predicate(backend, name, args):
         half = len(p) // 2
         sq = [b.dot(b.sub(p[i + 1], p[i]), b.sub(p[i + 1], p[i])) for i in range(0, len(p), 2)]
         return [_product(sq[: half // 2]) - _product(sq[half // 2 :])]
+    if name in ("equal_ratio", "similar_triangles", "congruent_triangles"):
+        return _ratio_predicates(b, name, p)
     if name == "ptolemy":
         # AC·BD = AB·CD ± AD·BC without square roots: (c² − a² − b²)² = 4a²b² in squared lengths
         def sq(i, j):
@@ -762,6 +1015,22 @@ def predicate(backend, name, args):
         u, v, w = b.sub(p[1], p[0]), b.sub(p[2], p[0]), b.sub(p[2], p[1])
         return [b.dot(w, w) - b.dot(u, u) - b.dot(v, v)]
     raise StatementSyntaxError(f"unknown predicate {name!r}")
+
+
+def _ratio_predicates(b, name, p):
+    """Unsigned lengths in proportion, squared so that no sign is lost: ``AB·GH = CD·EF`` ⟺
+    ``AB²·GH² = CD²·EF²`` for lengths ≥ 0 (AlphaGeometry's eqratio, simtri, contri)."""
+
+    def sq(i, j):
+        u = b.sub(p[j], p[i])
+        return b.dot(u, u)
+
+    if name == "equal_ratio":
+        return [sq(0, 1) * sq(6, 7) - sq(2, 3) * sq(4, 5)]
+    s1, s2 = (sq(0, 1), sq(1, 2), sq(2, 0)), (sq(3, 4), sq(4, 5), sq(5, 3))
+    if name == "congruent_triangles":
+        return [x - y for x, y in zip(s1, s2, strict=True)]
+    return [s1[0] * s2[1] - s1[1] * s2[0], s1[1] * s2[2] - s1[2] * s2[1]]
 
 
 def _product(factors):
@@ -784,15 +1053,69 @@ def model_ring(statement):
     return PolyRing(list(reversed(names.params + names.variables)), "ZZ")
 
 
+class _FigureFloats(FloatBackend):
+    """The float instance of a figure: each quadratic takes the root nearest the figure's ``t_X``."""
+
+    def define_quadratic(self, name, base, direction, a, b, c, ndg=()):
+        want = self.values.get(f"t_{name}")
+        if want is not None:
+            disc = max(b * b - 4 * a * c, 0.0)
+            roots = [(-b + math.sqrt(disc)) / (2 * a), (-b - math.sqrt(disc)) / (2 * a)]
+            self.roots[f"t_{name}"] = min((0, 1), key=lambda k: abs(roots[k] - want))
+        return super().define_quadratic(name, base, direction, a, b, c, ndg)
+
+
+def figure_values(statement):
+    """Every variable of the coordinate model at the statement's figure (``statement.figure``).
+
+    The figure gives the free coordinates, the parameters ``t_X`` of points on lines and circles and,
+    for a quadratic construction, its root ``t_X`` (the nearest root is taken). With normalisation the
+    free points are first moved by the similarity that takes the first to the origin and the second
+    onto the x-axis (the model's frame; the parameters and roots do not change). Returns
+    ``{variable name: float}``.
+
+    Examples
+    --------
+    >>> from symnum.proving.statement import parse_statement
+    >>> st = parse_statement("expect: true\\npoints A B\\nM = midpoint(A, B)\\nshow collinear(A, B, M)")
+    >>> st.figure = {"x_A": 1.0, "y_A": 1.0, "x_B": 1.0, "y_B": 3.0}
+    >>> v = figure_values(st)
+    >>> round(v["x_B"], 9), round(v["x_M"], 9), round(v["y_M"], 9)
+    (2.0, 1.0, 0.0)
+    """
+    values = {k: float(v) for k, v in statement.figure.items()}
+    free = [s.name for s in statement.steps if s.call.name == "free"]
+    if statement.normalize and free:
+        z0 = complex(values[f"x_{free[0]}"], values[f"y_{free[0]}"])
+        rot = 1.0
+        if len(free) > 1:
+            d = complex(values[f"x_{free[1]}"], values[f"y_{free[1]}"]) - z0
+            rot = abs(d) / d if d else 1.0
+        for p in free:
+            z = (complex(values[f"x_{p}"], values[f"y_{p}"]) - z0) * rot
+            values[f"x_{p}"], values[f"y_{p}"] = z.real, z.imag
+    backend = _FigureFloats(values)
+    Builder(statement, backend).build()
+    out = dict(values)
+    for p, (x, y) in backend.model.points.items():
+        out[f"x_{p}"], out[f"y_{p}"] = float(x), float(y)
+    out.update(backend.t)
+    return out
+
+
 def coordinate_model(statement):
     """The :class:`CoordinateModel` of a constructive statement (triangular set in construction order).
 
     Two passes of the :class:`Builder`: the first names the variables (:func:`model_ring`), the second
-    computes the coordinates as rational functions of the engine and the triangular set.
+    computes the coordinates as rational functions of the engine and the triangular set. A statement
+    with a figure (``statement.figure``) is modelled on the figure's component: a quadratic construction
+    whose root is rational over the earlier ones there is written with that root
+    (:class:`_FigureBranch`; ``model.branches`` says which).
     """
     if statement.is_algebraic:
         raise NotSupported("an algebraic statement has no construction")
-    backend = CoordinateBackend(FracField(model_ring(statement)), statement.normalize)
+    figure = figure_values(statement) if getattr(statement, "figure", None) else None
+    backend = CoordinateBackend(FracField(model_ring(statement)), statement.normalize, figure)
     builder = Builder(statement, backend).build()
     m = backend.model
     for calls, target in ((statement.assumptions, m.assumptions), (statement.conclusions, m.conclusions)):

@@ -67,6 +67,8 @@ CONSTRUCTIONS = {
     "translate": "ppp",
     "rotate90": "pp",
     "rotate270": "pp",
+    "similar": "ppppp",  # Q with ABQ directly similar to CDE: A + (B − A)(E − C)/(D − C), complex numbers
+    "quadratic_point": "ppnnn",  # A + t(B − A) with a t² + b t + c = 0 (numbers a, b, c)
     "intersection": "xx",
     "other_intersection": "xxp",
     "centre": "c",
@@ -98,10 +100,14 @@ PREDICATES = {
     "equal_point": 2,
     "equal_products": -4,  # a multiple of 4 points: |P1P2|²…|Pk-1Pk|² (first half) = (second half)
     "ptolemy": 4,
+    "equal_ratio": 8,  # |AB|·|GH| = |CD|·|EF| (AB/CD = EF/GH, unsigned lengths: squared)
+    "similar_triangles": 6,  # ABC ~ DEF: the sides in proportion (unsigned, squared)
+    "congruent_triangles": 6,  # ABC ≅ DEF: equal sides
     "pythagoras": 3,
     "vanishes": 1,  # a quantity tree (model.quantity) that vanishes; built by the GCLC reader, not parsed
 }
-HEADERS = ("theorem", "expect", "source", "note", "normalize")
+HEADERS = ("theorem", "expect", "source", "note", "normalize", "figure")
+_FIGURE_PAIR = re.compile(r"\s*([A-Za-z_][A-Za-z_0-9']*)\s*=\s*([-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,?")
 
 _TOKEN = re.compile(
     r"\s*(?:(?P<number>\d+(?:\.\d+)?)|(?P<name>[A-Za-z_][A-Za-z_0-9']*)|(?P<op>\*\*|[-+*/^(),=:]))"
@@ -144,7 +150,8 @@ class Statement:
 
     Attributes
     ----------
-    name, expect, source, note : header values (``expect`` is True for a theorem, False for a false one).
+    name, expect, source, note : header values (``expect`` is True for a theorem, False for a false one,
+        None when the file does not say).
     steps : list of Step
         Constructive part, in construction order.
     assumptions, conclusions : list of Call
@@ -168,6 +175,11 @@ class Statement:
     hypotheses: list = field(default_factory=list)
     nondegenerate: list = field(default_factory=list)
     polynomial_conclusions: list = field(default_factory=list)
+    figure: dict = None
+
+    # figure: a numeric instance ({name: float}) — free coordinates x_P, y_P, parameters t_P and k, and the
+    # root t_P a quadratic construction takes; the methods then prove on the component that contains it
+    # (symnum.proving.model.figure_values). Header ``figure: x_B=1.2 y_C=0.8 t_P=0.31``.
 
     @property
     def is_algebraic(self):
@@ -354,8 +366,25 @@ def _header(st, key, value, line, column, path):
         setattr(st, key, value == "true")
     elif key == "theorem":
         st.name = value
+    elif key == "figure":
+        st.figure = _figure_values(value, line, column, path)
     else:
         setattr(st, key, value)
+
+
+def _figure_values(text, line, column, path):
+    """``name=number`` pairs of a ``figure:`` header (our own number grammar; nothing evaluated)."""
+    values, pos = {}, 0
+    while pos < len(text):
+        if not text[pos:].strip():
+            break
+        m = _FIGURE_PAIR.match(text, pos)
+        if not m:
+            col = column + 1 + pos + len(text[pos:]) - len(text[pos:].lstrip())
+            raise StatementSyntaxError("figure: expected name=number pairs", line, col, path)
+        values[m.group(1)] = float(m.group(2))
+        pos = m.end()
+    return values
 
 
 def _statement_line(st, cur, symbols):
@@ -406,14 +435,16 @@ def _statement_line(st, cur, symbols):
 def _check(st):
     """Names, arities and kinds of the constructive part (errors name the line)."""
     kinds = {}
+    declared = {str(p) for p in st.params}
     for step in st.steps:
         if step.name in kinds:
             raise StatementSyntaxError(f"{step.name!r} is defined twice", step.line, 1, st.path)
+        if step.name in declared:
+            msg = f"{step.name!r} is declared a parameter ('param')"
+            raise StatementSyntaxError(msg, step.line, 1, st.path)
         kinds[step.name] = _kind_of(step.call, kinds, step.line, st.path)
     for call in st.assumptions + st.conclusions:
         _check_predicate(call, kinds, st.path)
-    if st.expect is None:
-        raise StatementSyntaxError("missing header 'expect: true' or 'expect: false'", 1, 1, st.path)
     if not st.name:
         st.name = Path(st.path).stem if st.path != "<text>" else "statement"
     if not (st.conclusions or st.polynomial_conclusions):
@@ -488,6 +519,82 @@ def _tree_points(tree):
 
 
 def load_statement(path):
-    """Parse the statement file at `path`."""
+    """Parse the statement file at `path`.
+
+    Raises
+    ------
+    StatementSyntaxError
+        Also for a file that cannot be read, that is binary, or that is not UTF-8 text (the message names
+        the file and, for bad UTF-8, the line).
+    """
     path = Path(path)
-    return parse_statement(path.read_text(encoding="utf-8"), path=str(path))
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise StatementSyntaxError(f"cannot read the file: {exc.strerror or exc}", 0, 0, str(path)) from None
+    if b"\0" in data:
+        raise StatementSyntaxError("not a statement file: binary data (a NUL byte)", 0, 0, str(path))
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise StatementSyntaxError("not UTF-8 text", line, col, str(path)) from None
+    return parse_statement(text.lstrip("\ufeff"), path=str(path))
+
+
+def _format_call(call):
+    if isinstance(call, Call):
+        return f"{call.name}({', '.join(_format_call(a) for a in call.args)})"
+    return str(call)
+
+
+def format_statement(st):
+    """The text of a constructive statement in this format (parsed back by :func:`parse_statement`).
+
+    Consecutive free points share one ``points`` line; a figure is written as a ``figure:`` header.
+
+    Examples
+    --------
+    >>> st = parse_statement("theorem: t\\npoints A B\\nM = midpoint(A, B)\\nshow collinear(A, B, M)")
+    >>> print(format_statement(st))
+    theorem: t
+    points A B
+    M = midpoint(A, B)
+    show collinear(A, B, M)
+    >>> parse_statement(format_statement(st)).steps == st.steps
+    True
+    """
+    if st.is_algebraic:
+        raise ValueError("format_statement writes constructive statements")
+    out = [f"theorem: {_header_text(st.name)}"]
+    for key in ("source", "note"):
+        if getattr(st, key):
+            out.append(f"{key}: {_header_text(getattr(st, key))}")
+    if st.expect is not None:
+        out.append(f"expect: {str(st.expect).lower()}")
+    if not st.normalize:
+        out.append("normalize: false")
+    if st.figure:
+        out.append("figure: " + " ".join(f"{k}={v!r}" for k, v in st.figure.items()))
+    if st.params:
+        out.append("param " + " ".join(str(p) for p in st.params))
+    free = []
+    for step in st.steps:
+        if step.call.name == "free":
+            free.append(step.name)
+            continue
+        if free:
+            out.append("points " + " ".join(free))
+            free = []
+        out.append(f"{step.name} = {_format_call(step.call)}")
+    if free:
+        out.append("points " + " ".join(free))
+    for word, calls in (("assume", st.assumptions), ("show", st.conclusions)):
+        out += [f"{word} {_format_call(c)}" for c in calls]
+    return "\n".join(out)
+
+
+def _header_text(text):
+    """A header value on one line, without the comment sign."""
+    return " ".join(str(text).replace("#", "No.").split())

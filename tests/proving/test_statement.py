@@ -36,7 +36,7 @@ def test_corpus_size_and_truth_labels():
         ("expect: true\npoints A B\nM = midpoint(A, B)\nshow collinear(A, B)", 4, 6, "takes 3 arguments"),
         ("expect: true\npoints A B $\n", 2, 12, "unexpected character"),
         ("expect: yes\npoints A\n", 1, 9, "must be 'true' or 'false'"),
-        ("points A B\nshow collinear(A, B, A)", 1, 1, "missing header"),
+        ("expect: true\npoints A B\nshow collinear(A, B)\nfigure: x_B", 4, 9, "name=number pairs"),
         ("expect: true\nparam u\nvar x\nhyp h: x^2 - y\nconcl c: x", 4, 14, "undeclared name"),
         ("expect: true\nparam u\nvar x\nhyp h: x / u\nconcl c: x", 4, 10, "division by a non-zero number"),
         ("expect: true\npoints A B\nA = midpoint(A, B)\nshow collinear(A, B, A)", 3, 1, "defined twice"),
