@@ -22,12 +22,42 @@ def add_parser(sub):
         help="run every conjecture of the GCLC files (*.gcl) under DIR, a folder or a shipped corpus "
         "(gclc:GoranPredovicCollection, gclc:samples_prover)",
     )
-    p.add_argument("--json", metavar="FILE", help="with --corpus or --gclc: write the results as JSON")
+    p.add_argument(
+        "--ag",
+        metavar="FILE",
+        help="run every problem of an AlphaGeometry problem file (a path or ag:jgex): its figure, the goal "
+        "checked on it, every method",
+    )
+    p.add_argument("--defs", metavar="FILE", help="with --ag: the construction definitions (default ag:defs)")
+    p.add_argument(
+        "--only", nargs="+", metavar="NAME", help="with --ag: only these problems (name or .gex stem)"
+    )
+    p.add_argument(
+        "--to-thm", metavar="DIR", help="with --ag: write each problem as a .thm statement (no proving)"
+    )
+    p.add_argument(
+        "--variants",
+        action="store_true",
+        help="with --ag: also run a false variant of each problem (goal points swapped)",
+    )
+    p.add_argument("--seed", type=int, default=0, help="with --ag: the seed of the figures (default 0)")
+    p.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="corpus runs: N worker processes (one task per statement and method)",
+    )
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="corpus runs: hand the tasks to a Dask cluster (tcp://host:port)",
+    )
+    p.add_argument("--json", metavar="FILE", help="with --corpus, --gclc or --ag: write the results as JSON")
     p.add_argument(
         "--html",
         metavar="DIR",
-        help="with --corpus or --gclc: write a self-contained HTML report (index.html, a page per proof, "
-        "each theorem's figure)",
+        help="with --corpus, --gclc or --ag: write a self-contained HTML report (index.html, a page per "
+        "proof, each theorem's figure)",
     )
     p.add_argument("--figure", metavar="OUT", help="with FILE: draw the theorem's figure (.svg or .png)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -44,11 +74,33 @@ def add_parser(sub):
 def main(parser, args):
     """Run the subcommand; exit code 0 on success, 1 when a false statement is proved, 2 on usage errors."""
     methods = tuple(args.method or METHODS)
-    if bool(args.file) + bool(args.corpus) + bool(args.gclc) != 1:
-        print("symnum prove: give one of FILE, --corpus, --gclc DIR", file=sys.stderr)
+    if bool(args.file) + bool(args.corpus) + bool(args.gclc) + bool(args.ag) != 1:
+        print("symnum prove: give one of FILE, --corpus, --gclc DIR, --ag FILE", file=sys.stderr)
         return 2
     if args.html and args.file:
-        print("symnum prove: --html goes with --corpus or --gclc (use --figure with FILE)", file=sys.stderr)
+        print(
+            "symnum prove: --html goes with --corpus, --gclc or --ag (use --figure with FILE)",
+            file=sys.stderr,
+        )
+        return 2
+    ag_only = [
+        ("--only", args.only),
+        ("--to-thm", args.to_thm),
+        ("--defs", args.defs),
+        ("--variants", args.variants),
+    ]
+    for flag, value in ag_only:
+        if value and not args.ag:
+            print(f"symnum prove: {flag} goes with --ag", file=sys.stderr)
+            return 2
+    if (args.workers or args.scheduler) and args.file:
+        print(
+            "symnum prove: --workers and --scheduler go with corpus runs (--corpus, --gclc, --ag)",
+            file=sys.stderr,
+        )
+        return 2
+    if args.workers is not None and args.workers < 1:
+        print("symnum prove: --workers must be at least 1", file=sys.stderr)
         return 2
     if args.file:
         return _file(args, methods)
@@ -57,9 +109,14 @@ def main(parser, args):
         return 2
     if args.gclc:
         return _gclc(args, methods)
+    if args.ag:
+        from .alphageometry.cli import run as run_ag_cli
+
+        return run_ag_cli(args, methods, _Progress)
     statements = load_corpus()
     with _Progress(len(statements), args.quiet) as bar:
-        rows = run_corpus(methods, args.timeout, statements, progress=bar.wrap(_print_row(methods, bar)))
+        rows = run_corpus(methods, args.timeout, statements, progress=bar.wrap(_print_row(methods, bar)),
+                          workers=args.workers, address=args.scheduler)  # fmt: skip
     print(summary(rows, methods))
     if args.json:
         atomic_write(args.json, json.dumps({"statements": rows}, indent=1, ensure_ascii=False))
@@ -70,7 +127,7 @@ def main(parser, args):
     wrong = [
         r["name"]
         for r in rows
-        if not r["expect"] and any(m["status"] == "proved" for m in r["methods"].values())
+        if r["expect"] is False and any(m["status"] == "proved" for m in r["methods"].values())
     ]
     return 1 if wrong else 0
 
@@ -156,6 +213,8 @@ def _gclc(args, methods):
             methods,
             args.timeout,
             progress=bar.wrap(lambda row: bar.print(gclc_report.format_row(row, methods))),
+            workers=args.workers,
+            address=args.scheduler,
         )
     print(gclc_report.format_summary(report, methods))
     if args.json:

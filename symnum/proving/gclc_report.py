@@ -112,18 +112,28 @@ def summary(theorem_rows, methods):
     return out
 
 
-def run_gclc(theorems, methods=METHODS, timeout=DEFAULT_TIMEOUT, progress=None):
+def run_gclc(theorems, methods=METHODS, timeout=DEFAULT_TIMEOUT, progress=None, workers=None, address=None):
     """Every method on every conjecture of `theorems`; ``{"statements", "theorems", "summary", "unproved"}``.
 
     ``statements`` has the rows of :func:`~symnum.proving.runner.run_corpus` (one per conjecture, the
     shape of ``symnum prove --corpus --json``), ``theorems`` one row per file (:func:`theorem_row`),
     ``unproved`` the theorems no method proves with their reason. `progress` is called with each
-    theorem row.
+    theorem row. With `workers` (a process pool) or `address` (a Dask scheduler) every conjecture and
+    method is one parallel task; the report is the same.
     """
     statements, theorem_rows = [], []
+    parallel = None
+    if workers or address:  # every conjecture of every file at once, regrouped by file below
+        todo = [s for th in theorems if not th.errors for s in th.statements if s is not None]
+        parallel = iter(run_corpus(methods, timeout, todo, workers=workers, address=address))
     for th in theorems:
         sts = [s for s in th.statements if s is not None]
-        rows = run_corpus(methods, timeout, sts) if not th.errors else []
+        if th.errors:
+            rows = []
+        elif parallel is not None:
+            rows = [next(parallel) for _ in sts]
+        else:
+            rows = run_corpus(methods, timeout, sts)
         statements += rows
         theorem_rows.append(theorem_row(th, rows, methods))
         if progress:

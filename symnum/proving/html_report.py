@@ -60,16 +60,19 @@ def _proof_page(title, cell, figure, back, extra=""):
     return H.page(title, "".join(parts))
 
 
-def write_corpus(folder, rows, statements, methods, title="Theorem corpus"):
+def write_corpus(folder, rows, statements, methods, title="Theorem corpus", figures=None):
     """The report of :func:`~symnum.proving.runner.run_corpus` rows (`statements` in the same order).
 
-    Returns the path of ``index.html``.
+    `figures` (optional, in the same order): ``(values, roots)`` of each statement's own figure (an
+    AlphaGeometry problem's), or None for a random instance. Returns the path of ``index.html``.
     """
     folder = Path(folder)
     table_rows, classes, taken = [], [], set()
-    for row, st in zip(rows, statements, strict=True):
+    figures = figures if figures is not None else [None] * len(rows)
+    for row, st, given in zip(rows, statements, figures, strict=True):
         name = _unique(H.slug(row["name"] or Path(row.get("path") or "statement").stem), taken)
-        fig, why = _figure(st, folder, name)
+        values, roots = given if given is not None else (None, None)
+        fig, why = _figure(st, folder, name, values=values, roots=roots)
         cells = [H.link(f"proofs/{name}-{m}.html", row["methods"][m]["status"]) for m in methods]
         table_rows.append([row["name"], str(row["expect"]).lower(), *cells,
                            H.link(f"figures/{fig.name}", "figure") if fig else why])  # fmt: skip

@@ -75,6 +75,8 @@ def prove(statement, method="wu", timeout=DEFAULT_TIMEOUT, isolate=True):
     method_function(method)  # unknown names fail here, in the caller
     if not isolate:
         return _run_inline(statement, method, timeout)
+    if multiprocessing.current_process().daemon:  # a Dask worker: multiprocessing forbids children there
+        return _prove_in_fork(statement, method, timeout)
     ctx = multiprocessing.get_context("fork")
     parent, child = ctx.Pipe(duplex=False)
     proc = ctx.Process(target=_worker, args=(child, statement, method, timeout), daemon=True)
@@ -91,6 +93,55 @@ def prove(statement, method="wu", timeout=DEFAULT_TIMEOUT, isolate=True):
     if proc.is_alive():
         proc.terminate()
         proc.join()
+    return _answer(statement, method, timeout, result)
+
+
+def _prove_in_fork(statement, method, timeout):
+    """:func:`prove` by a bare ``os.fork`` (the same CPU limit and wall-clock safety net)."""
+    import os
+    import pickle
+    import select
+    import signal
+
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: prove, send, leave without running the parent's cleanup
+        os.close(read)
+        try:
+            if timeout is not None:
+                soft = int(math.ceil(timeout)) + 1
+                resource.setrlimit(resource.RLIMIT_CPU, (soft, resource.getrlimit(resource.RLIMIT_CPU)[1]))
+            data = pickle.dumps(_run_inline(statement, method, timeout, time.process_time).to_dict())
+            with os.fdopen(write, "wb") as out:
+                out.write(data)
+        finally:
+            os._exit(0)
+    os.close(write)
+    wall = None if timeout is None else WALL_FACTOR * timeout + 5.0
+    chunks, start = [], time.monotonic()
+    with os.fdopen(read, "rb") as pipe:
+        while True:
+            left = None if wall is None else max(0.0, wall - (time.monotonic() - start))
+            ready, _, _ = select.select([pipe], [], [], left)
+            if not ready:
+                break
+            chunk = os.read(pipe.fileno(), 1 << 16)
+            if not chunk:
+                break
+            chunks.append(chunk)
+    try:
+        os.kill(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    os.waitpid(pid, 0)
+    try:
+        result = pickle.loads(b"".join(chunks)) if chunks else None
+    except (pickle.UnpicklingError, EOFError):
+        result = None
+    return _answer(statement, method, timeout, result)
+
+
+def _answer(statement, method, timeout, result):
     if result is None:
         reason = f"no answer within {timeout} s of CPU time (worker killed)"
         return Proof(statement.name, method, "timeout", seconds=float(timeout), reason=reason)
@@ -98,6 +149,52 @@ def prove(statement, method="wu", timeout=DEFAULT_TIMEOUT, isolate=True):
         reason = f"{result['status']} after {result['seconds']:.2f} s, beyond the budget of {timeout} s"
         return Proof(statement.name, method, "timeout", seconds=result["seconds"], reason=reason)
     return Proof(**result)
+
+
+def _prove_job(rng, job):
+    """One task of :func:`run_jobs` (module level: a process pool or a Dask worker unpickles it)."""
+    statement, method, timeout = job
+    return {"proof": prove(statement, method, timeout).to_dict()}
+
+
+def run_jobs(jobs, workers=None, address=None, progress=None):
+    """Proofs of ``(statement, method, timeout)`` jobs, in order, whatever runs them.
+
+    By default they are proved one after the other from this process (each in its own worker, as
+    :func:`prove`); with `workers` (an integer) they run in a process pool of that many processes, with
+    `address` (a Dask scheduler, ``tcp://host:port``) on that cluster — one task per statement and
+    method (:func:`symnum.experiments.sweep`). Each job keeps its CPU budget wherever it runs, so the
+    results do not depend on the executor (only the wall time does). `progress` is called once per
+    finished job (local runs).
+
+    Examples
+    --------
+    >>> from symnum.proving.statement import parse_statement
+    >>> st = parse_statement("points A B\\nM = midpoint(A, B)\\nshow collinear(A, B, M)")
+    >>> [p.status for p in run_jobs([(st, "wu", 10), (st, "area", 10)])]
+    ['proved', 'proved']
+    """
+    jobs = list(jobs)
+    if address is None and not workers:
+        out = []
+        for statement, method, timeout in jobs:
+            out.append(prove(statement, method, timeout))
+            if progress:
+                progress(out[-1])
+        return out
+    if not jobs:
+        return []
+    from symnum.experiments import sweep
+
+    kind = "dask" if address is not None else "process"
+    frame = sweep(_prove_job, {"job": jobs}, executor=kind, address=address, workers=workers, progress=True)
+    out = []
+    for (statement, method, _), proof, error in zip(jobs, frame["proof"], frame["error"], strict=True):
+        if error or not isinstance(proof, dict):
+            out.append(Proof(statement.name, method, "unknown", reason=f"error: {error or 'no result'}"))
+        else:
+            out.append(Proof(**proof))
+    return out
 
 
 def prove_all(statement, methods=METHODS, timeout=DEFAULT_TIMEOUT, isolate=True):
@@ -120,14 +217,22 @@ def load_corpus():
     return [load_statement(p) for p in corpus_paths()]
 
 
-def run_corpus(methods=METHODS, timeout=DEFAULT_TIMEOUT, statements=None, progress=None):
+def run_corpus(methods=METHODS, timeout=DEFAULT_TIMEOUT, statements=None, progress=None, workers=None,
+               address=None):  # fmt: skip
     """Every method on every statement: a list of ``{"name", "expect", "path", "methods": {...}}``.
 
-    Each ``methods[m]`` is ``{"status", "seconds", "reason", "ndg", "certificate", "trace"}``.
+    Each ``methods[m]`` is ``{"status", "seconds", "reason", "ndg", "certificate", "trace"}``. With
+    `workers` or a Dask scheduler `address` the statements and methods run as parallel tasks
+    (:func:`run_jobs`); the rows are the same.
     """
+    statements = list(statements if statements is not None else load_corpus())
+    done = None
+    if workers or address:
+        results = iter(run_jobs([(st, m, timeout) for st in statements for m in methods], workers, address))
+        done = [{m: next(results) for m in methods} for _ in statements]
     rows = []
-    for st in statements if statements is not None else load_corpus():
-        proofs = prove_all(st, methods, timeout)
+    for k, st in enumerate(statements):
+        proofs = done[k] if done is not None else prove_all(st, methods, timeout)
         rows.append(
             {
                 "name": st.name,
