@@ -434,14 +434,14 @@ def _statement_line(st, cur, symbols):
 
 def _check(st):
     """Names, arities and kinds of the constructive part (errors name the line)."""
-    kinds = {}
     declared = {str(p) for p in st.params}
+    kinds = dict.fromkeys(declared, "n")  # declared parameters are numbers of the constructions
     for step in st.steps:
-        if step.name in kinds:
-            raise StatementSyntaxError(f"{step.name!r} is defined twice", step.line, 1, st.path)
         if step.name in declared:
             msg = f"{step.name!r} is declared a parameter ('param')"
             raise StatementSyntaxError(msg, step.line, 1, st.path)
+        if step.name in kinds:
+            raise StatementSyntaxError(f"{step.name!r} is defined twice", step.line, 1, st.path)
         kinds[step.name] = _kind_of(step.call, kinds, step.line, st.path)
     for call in st.assumptions + st.conclusions:
         _check_predicate(call, kinds, st.path)

@@ -297,8 +297,13 @@ def parse_clause(text, defs, path="<ag>", line=0, known=()):
         for want, got in zip(d.args, args, strict=True):
             if want in d.outputs and got not in points:
                 raise AGSyntaxError(f"{call.name}: output {got!r} is not a point of this clause", path, line)
-            if want in d.inputs and not _NUMBER.match(got) and got not in known and got not in points:
-                raise AGSyntaxError(f"{call.name}: {got!r} is not defined before", path, line)
+            if want in d.inputs and not _NUMBER.match(got) and got not in known:
+                read = (
+                    f" (read as {Construction(call.name, args)}; the definition is {d})"
+                    if args != call.args
+                    else ""
+                )
+                raise AGSyntaxError(f"{call.name}: {got!r} is not defined before{read}", path, line)
         constructions.append(Construction(call.name, args))
     if not constructions:
         raise AGSyntaxError(f"no construction after '=' in {text.strip()!r}", path, line)
