@@ -328,7 +328,10 @@ def _confirm_disproof(st, reason, deadline, model=None):
     if st.is_algebraic or st.assumptions:
         return "unknown", reason + "; not confirmed (no construction to sample)"
     deadline.check()
-    branch = holds_on_some_branch(model if model is not None else coordinate_model(st))
+    try:
+        branch = holds_on_some_branch(model if model is not None else coordinate_model(st))
+    except NotSupported as exc:
+        return "unknown", reason + f"; not confirmed ({exc})"
     if branch is None:
         return "disproved", reason + "; confirmed: false for every choice of roots at random instances"
     return (
@@ -376,6 +379,8 @@ def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
     >>> holds_on_some_branch(coordinate_model(st))
     {'t_X': '+'}
     """
+    if any(e.degree > 2 for e in m.chain):
+        raise NotSupported("a chain element of degree > 2: its branches are not followed numerically")
     symbols = list(m.params) + list(m.variables)
     quad = [e.var for e in m.chain if e.degree == 2]
     if 2 ** len(quad) > max_branches:

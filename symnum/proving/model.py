@@ -97,6 +97,16 @@ class QuadraticRoot:
 
 
 @dataclass
+class AlgebraicRoot:
+    """A real root of ``Σ c_k t^k`` of degree ≥ 3 (an angle trisector): no formula in radicals is kept."""
+
+    coefficients: list
+
+    def to_sympy(self):
+        raise NotSupported("a construction of degree 3 (an angle trisector) has no explicit formula")
+
+
+@dataclass
 class Line:
     base: object
     direction: object
@@ -332,6 +342,23 @@ class CoordinateBackend(_Vectors):
             self.model.quadratic = True
         return self.define(name, self.add(base, self.scale(direction, T)), ndg)
 
+    def define_root(self, name, base, direction, coeffs, ndg=()):
+        """New point ``base + t·direction`` with ``Σ coeffs[k] t^k = 0`` of degree ≥ 3 (a real root)."""
+        t = f"t_{name}"
+        T = self._gen(t)
+        poly = self.constant(0)
+        for c in reversed(coeffs):
+            poly = poly * T + self.constant(c)
+        num = poly.num
+        degree = num.degrees()[self.ring.index(t)]
+        if degree < len(coeffs) - 1:
+            raise DegenerateConstruction(f"{name}: the equation of its parameter loses its degree")
+        raw = coefficients_raw(num, self.ring.index(t))
+        self._add(t, self.ring._new(num), self.ring._new(raw[-1]), f"parameter of {name} (degree {degree})",
+                  AlgebraicRoot([self.ring._new(c) for c in raw]))  # fmt: skip
+        self.model.quadratic = True
+        return self.define(name, self.add(base, self.scale(direction, T)), ndg)
+
     def _add(self, var, poly, initial, why, explicit):
         self.model.variables.append(sympy.Symbol(var))
         self.model.chain.append(ChainElement(poly, sympy.Symbol(var), initial, why))
@@ -555,6 +582,15 @@ def _power_product(backend, bases, exps):
     return out
 
 
+def _real_roots(coeffs):
+    """The real roots of ``Σ coeffs[k] t^k`` in increasing order (numpy, up to 1e-9 imaginary parts)."""
+    import numpy as np
+
+    roots = np.roots(list(reversed(coeffs)))
+    scale = max(1.0, float(np.max(np.abs(roots)))) if len(roots) else 1.0
+    return sorted(float(r.real) for r in roots if abs(r.imag) <= 1e-9 * scale)
+
+
 class FloatBackend(_Vectors):
     """Vectors are pairs of floats: one numeric instance of a construction (the same Builder).
 
@@ -608,6 +644,15 @@ class FloatBackend(_Vectors):
         self.t[f"t_{name}"] = t = (-b + root) / (2 * a)
         return self.define(name, self.add(base, self.scale(direction, t)), ndg)
 
+    def define_root(self, name, base, direction, coeffs, ndg=()):
+        """The real root number ``roots[t_X]`` (0, 1, … in increasing order) of ``Σ coeffs[k] t^k``."""
+        real = _real_roots([float(c) for c in coeffs])
+        k = self.roots.get(f"t_{name}", 0)
+        if k >= len(real):
+            raise DegenerateConstruction(f"{name}: no real root number {k} ({len(real)} real roots)")
+        self.t[f"t_{name}"] = t = real[k]
+        return self.define(name, self.add(base, self.scale(direction, t)), ndg)
+
 
 class _Names(_Vectors):
     """First pass of :func:`coordinate_model`: the names of the parameters and of the dependent
@@ -641,6 +686,10 @@ class _Names(_Vectors):
         return (0.0, 0.0)
 
     def define_quadratic(self, name, base, direction, a, b, c, ndg=()):
+        self.variables.append(f"t_{name}")
+        return self.define(name, base, ndg)
+
+    def define_root(self, name, base, direction, coeffs, ndg=()):
         self.variables.append(f"t_{name}")
         return self.define(name, base, ndg)
 
@@ -832,6 +881,20 @@ class Builder:
         ndg = self._check([(b.dot(b.sub(c, a), b.sub(c, a)), f"the points of {name} differ")])
         return None, b.define_quadratic(name, a, b.sub(c, a), b.constant(k2), b.constant(k1), b.constant(k0),
                                         ndg)  # fmt: skip
+
+    def _trisection(self, name, a, c, d):
+        """The point ``A + s·J(A − B)`` whose line from B trisects angle ABC (B = `c`, C = `d`).
+
+        With u = A − B, w = C − B as complex numbers, the trisector's direction v = (1 + is)u has
+        ``v³ ∝ u² w``: ``Im((1 + is)³ u w̄) = 0``, the cubic ``q + 3p s − 3q s² − p s³ = 0`` with
+        ``u w̄ = p + iq`` (p = ⟨u, w⟩, q = −det(u, w)). Its three real roots are the three lines
+        θ/3 + kπ/3 (mod π) — the figure says which.
+        """
+        b = self.b
+        u, w = b.sub(a, c), b.sub(d, c)
+        p, q = b.dot(u, w), -b.det(u, w)
+        ndg = self._check([(b.det(u, w), "the angle is not flat")])
+        return None, b.define_root(name, a, b.J(u), [q, 3 * p, -3 * q, -p], ndg)
 
     def _centre(self, name, circle):
         return self.b.add(circle.centre, self.b.zero_vector()), []
@@ -1063,6 +1126,13 @@ class _FigureFloats(FloatBackend):
             roots = [(-b + math.sqrt(disc)) / (2 * a), (-b - math.sqrt(disc)) / (2 * a)]
             self.roots[f"t_{name}"] = min((0, 1), key=lambda k: abs(roots[k] - want))
         return super().define_quadratic(name, base, direction, a, b, c, ndg)
+
+    def define_root(self, name, base, direction, coeffs, ndg=()):
+        want = self.values.get(f"t_{name}")
+        if want is not None:
+            real = _real_roots([float(c) for c in coeffs])
+            self.roots[f"t_{name}"] = min(range(len(real)), key=lambda k: abs(real[k] - want))
+        return super().define_root(name, base, direction, coeffs, ndg)
 
 
 def figure_values(statement):

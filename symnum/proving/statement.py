@@ -69,6 +69,7 @@ CONSTRUCTIONS = {
     "rotate270": "pp",
     "similar": "ppppp",  # Q with ABQ directly similar to CDE: A + (B − A)(E − C)/(D − C), complex numbers
     "quadratic_point": "ppnnn",  # A + t(B − A) with a t² + b t + c = 0 (numbers a, b, c)
+    "trisection": "ppp",  # the point of the perpendicular to BA at A whose line from B trisects ABC
     "intersection": "xx",
     "other_intersection": "xxp",
     "centre": "c",

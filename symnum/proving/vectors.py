@@ -290,6 +290,12 @@ class VectorBackend:
         self.quadratics[name] = (slot, qa, qb, qc)
         return self.define(name, self.add(base, self.scale(direction, self._gens[slot])), ndg)
 
+    def define_root(self, name, base, direction, coeffs, ndg=()):
+        """A root of degree 3 (an angle trisector): not for the area method, which adjoins square roots."""
+        raise NotSupported(
+            f"{name}: a construction of degree 3 (an angle trisector): not for the area method"
+        )
+
 
 def _lcm(a, b):
     if a.is_one():

@@ -24,8 +24,8 @@ SETUPS = {
     "2l1c": "a b c = triangle a b c; o = on_bline o a b",
     "e5128": "b c = segment b c; a = on_tline a b b c; d = on_circle d c b",
 }
-#: constructions the model has no translation for (a cubic): the sketch is still checked
-NOT_TRANSLATED = {"trisect"}
+#: constructions the model has no translation for (none: the list the tests hold the reader to)
+NOT_TRANSLATED = set()
 
 
 def _problem(name, degrees=30):
@@ -100,9 +100,12 @@ def test_s_angle_of_higher_degree_is_reported():
         translate(p, DEFS, seed=1)
 
 
-def test_trisect_is_reported_by_name():
-    with pytest.raises(Untranslatable, match="trisect"):
-        translate(_problem("trisect"), DEFS, seed=3)
+def test_trisect_is_a_cubic_root_the_figure_picks():
+    """The trisector is a root of a cubic (three lines θ/3 + kπ/3 mod π); the figure's is the internal one."""
+    t = translate(_problem("trisect"), DEFS, seed=3)
+    m = coordinate_model(t.statement)
+    assert sorted(e.degree for e in m.chain)[-1] == 3 and t.mismatch < 1e-9
+    assert any("root" in c and "of 3" in c for c in t.choices)
 
 
 def test_two_loci_meet_at_the_other_point_when_one_is_known():

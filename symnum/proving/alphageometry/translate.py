@@ -209,9 +209,9 @@ class _Emitter:
     def _lines(self, call):
         return all(isinstance(self.obj(a), Line) for a in call.args)
 
-    def _candidates(self, name, call):
+    def _candidates(self, name, call, count=2):
         out = []
-        for root in (0, 1):
+        for root in range(count):
             self.roots[f"t_{name}"] = root
             try:
                 x, y = self.builder.construct(name, call)
@@ -605,7 +605,21 @@ def _2l1c(e, m, outs):
 
 
 def _trisect(e, m, outs):
-    raise Untranslatable("trisect: an angle trisector is a cubic (not a construction of the model)")
+    """The trisectors of angle ABC meeting AC: the cubic root whose line meets AC at the figure's X (or Y),
+    the other trisector by turning its direction once more (``(1 + is)²u``, :meth:`Builder._similar`)."""
+    a, b, c = m["a"], m["b"], m["c"]
+    name, call = e.new_hidden(), Call("trisection", (a, b, c))
+    ac = S.Ray(e.at(a), e.at(c) - e.at(a))
+    meets = [S.line_line(S.Ray(e.at(b), z - e.at(b)), ac) for z in e._candidates(name, call, 3)]
+    k, first = min(((k, p) for k in range(3) for p in ("x", "y")),
+                   key=lambda kp: abs(meets[kp[0]] - e.target(m[kp[1]])))  # fmt: skip
+    e.roots[f"t_{name}"] = k
+    e._add(name, call)
+    e.choices.append(f"{name}: the trisector of the figure (root {k + 1} of 3)")
+    second = "y" if first == "x" else "x"
+    e.fixed_point(m[first], Call("intersection", (_line(b, name), _line(a, c))))
+    u = e.point(e.new_hidden(), Call("similar", (b, name, b, a, name)))
+    e.fixed_point(m[second], Call("intersection", (_line(b, u), _line(a, c))))
 
 
 def _cc_tangent0(e, m, outs):
