@@ -23,7 +23,7 @@ def symnum_command():
 
 def test_every_expected_file_is_valid():
     files = sorted(PAPERS.glob("*/expected.toml"))
-    assert {f.parent.name for f in files} == {"bondyfalat2000", "richard2011", "gclc-corpus"}
+    assert {f.parent.name for f in files} == {"bondyfalat2000", "richard2011", "gclc-corpus", "alphageometry"}
     for path in files:
         assert load_expected(path)["thesis"] == path.parent.name
 

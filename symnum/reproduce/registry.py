@@ -18,7 +18,7 @@ from symnum.reproduce.guard import no_expected_values
 
 KINDS = ("exact", "statistical", "qualitative")
 #: Folders of ``papers/`` whose item ids have a shorter prefix (``gclc:corpus`` is in ``papers/gclc-corpus``).
-FOLDERS = {"gclc": "gclc-corpus"}
+FOLDERS = {"gclc": "gclc-corpus", "ag": "alphageometry"}
 _REGISTRY = {}
 _LOADED = set()
 _BROKEN = {}  # script path -> traceback of the error that stopped it loading
