@@ -65,9 +65,8 @@ def main(argv=None):
     for m in methods:
         r = s[m]
         times = f"{r['median_seconds']:9.3f} {r['median_proof_seconds']:14.3f} {r['max_seconds']:7.2f}"
-        print(
-            f"{m:10s} {r['proved']:6d} {TARGETS.get(m, '-'):>6} {r['not_proved']:10d} {r['timeout']:7d} {times}"
-        )
+        counts = f"{r['proved']:6d} {TARGETS.get(m, '-'):>6} {r['not_proved']:10d} {r['timeout']:7d}"
+        print(f"{m:10s} {counts} {times}")
     print(f"{'any':10s} {s['any']['proved']:6d} {TARGETS['any']:>6}   (AlphaGeometry, published: "
           f"{PUBLISHED['any']} of 231)")  # fmt: skip
     if "wu" in methods:
