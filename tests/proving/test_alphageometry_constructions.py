@@ -135,3 +135,26 @@ def test_equilateral_triangles_on_the_figure_s_component():
 def test_goal_construction_is_kept():
     c = Construction("perp", ("a", "b", "c", "d"))
     assert str(c) == "perp a b c d"
+
+
+def test_a_triangle_whose_angles_are_trisected_is_drawn_from_their_thirds():
+    """Morley's parametrisation: no cubic is left; the only square root is √3 (its minimal polynomial)."""
+    text = (
+        "a b c = triangle a b c; d e = trisect d e b a c; f g = trisect f g c b a; h i = trisect h i a c b; "
+        "j = intersection_ll j b f c i; k = intersection_ll k a e c h; l = intersection_ll l a d b g ? cong j l j k"
+    )
+    t = translate(parse_problem("morley", text, DEFS), DEFS)
+    assert t.mismatch < 1e-9 and t.figure.goal_residual < 1e-9
+    m = coordinate_model(t.statement)
+    assert [e.degree for e in m.chain if e.degree > 1] == [2]
+    assert any(s.call.name == "quadratic_point" and s.call.args[2:] == (1, 0, -3) for s in t.statement.steps)
+
+
+@pytest.mark.slow
+def test_morley():
+    text = (
+        "a b c = triangle a b c; d e = trisect d e b a c; f g = trisect f g c b a; h i = trisect h i a c b; "
+        "j = intersection_ll j b f c i; k = intersection_ll k a e c h; l = intersection_ll l a d b g ? cong j l j k"
+    )
+    t = translate(parse_problem("morley", text, DEFS), DEFS)
+    assert prove_wu(t.statement).status == "proved"
