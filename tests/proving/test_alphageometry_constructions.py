@@ -137,12 +137,16 @@ def test_goal_construction_is_kept():
     assert str(c) == "perp a b c d"
 
 
+MORLEY = (
+    "a b c = triangle a b c; d e = trisect d e b a c; f g = trisect f g c b a; h i = trisect h i a c b; "
+    "j = intersection_ll j b f c i; k = intersection_ll k a e c h; l = intersection_ll l a d b g"
+    " ? cong j l j k"
+)
+
+
 def test_a_triangle_whose_angles_are_trisected_is_drawn_from_their_thirds():
     """Morley's parametrisation: no cubic is left; the only square root is √3 (its minimal polynomial)."""
-    text = (
-        "a b c = triangle a b c; d e = trisect d e b a c; f g = trisect f g c b a; h i = trisect h i a c b; "
-        "j = intersection_ll j b f c i; k = intersection_ll k a e c h; l = intersection_ll l a d b g ? cong j l j k"
-    )
+    text = MORLEY
     t = translate(parse_problem("morley", text, DEFS), DEFS)
     assert t.mismatch < 1e-9 and t.figure.goal_residual < 1e-9
     m = coordinate_model(t.statement)
@@ -152,9 +156,6 @@ def test_a_triangle_whose_angles_are_trisected_is_drawn_from_their_thirds():
 
 @pytest.mark.slow
 def test_morley():
-    text = (
-        "a b c = triangle a b c; d e = trisect d e b a c; f g = trisect f g c b a; h i = trisect h i a c b; "
-        "j = intersection_ll j b f c i; k = intersection_ll k a e c h; l = intersection_ll l a d b g ? cong j l j k"
-    )
+    text = MORLEY
     t = translate(parse_problem("morley", text, DEFS), DEFS)
     assert prove_wu(t.statement).status == "proved"
