@@ -145,3 +145,31 @@ def test_wu_on_the_whole_corpus(corpus):
     rep = run_ag(corpus, methods=("wu",), timeout=60)
     assert rep["summary"]["wu"]["proved"] >= 200
     assert rep["problems"]["figure_conflicts"] == 0
+
+
+def test_corpus_and_gclc_runs_take_workers():
+    from symnum.proving.gclc import read_gclc_text
+    from symnum.proving.gclc_report import run_gclc
+    from symnum.proving.runner import load_corpus, run_corpus
+
+    statements = load_corpus()[:4]
+    local = run_corpus(("wu", "area"), 10, statements)
+    pooled = run_corpus(("wu", "area"), 10, statements, workers=2)
+    status = [[r["methods"][m]["status"] for m in ("wu", "area")] for r in local]
+    assert status == [[r["methods"][m]["status"] for m in ("wu", "area")] for r in pooled]
+    text = "point A 0 0\npoint B 4 0\npoint C 1 3\nmidpoint M A B\nmidpoint N A C\n"
+    th = read_gclc_text(text + "% prove { parallel M N B C }\n% prove { collinear A M B }\n", path="two.gcl")
+    rep = run_gclc([th, th], ("wu",), 10, workers=2)
+    assert [t["methods"]["wu"]["status"] for t in rep["theorems"]] == ["proved", "proved"]
+    assert len(rep["statements"]) == 4
+
+
+@pytest.mark.slow
+def test_a_dask_cluster_gives_the_same_results(corpus):
+    distributed = pytest.importorskip("distributed")
+    sample = [p.statement for p in corpus if p.translation is not None][:2]
+    jobs = [(st, m, 20) for st in sample for m in ("wu", "area")]
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:  # fmt: skip
+        remote = [p.status for p in run_jobs(jobs, address=cluster.scheduler_address)]
+    assert remote == [p.status for p in run_jobs(jobs)]
