@@ -17,7 +17,10 @@ Beyond proving: :mod:`~symnum.proving.order` (constructive order and reducing se
 
 :func:`prove` runs one method in a worker process with a time budget; :func:`load_corpus` gives the
 shipped corpus (``symnum prove --corpus`` on the command line). :mod:`~symnum.proving.gclc` reads GCLC's
-theorem files and :func:`run_gclc` runs every method on them (``symnum prove --gclc DIR``).
+theorem files and :func:`run_gclc` runs every method on them (``symnum prove --gclc DIR``);
+:mod:`~symnum.proving.alphageometry` reads AlphaGeometry's problem language, draws each problem's figure
+and proves it on the figure's component (``symnum prove --ag ag:jgex``). :func:`run_jobs` runs statements
+and methods as parallel tasks (a process pool or a Dask cluster).
 
 Examples
 --------
@@ -33,6 +36,7 @@ Examples
 ('proved', 'proved')
 """
 
+from .alphageometry import AGSyntaxError, read_defs, read_problems, run_ag, translate
 from .area import eliminate, prove_area
 from .binomial import Binomial, bracket_index, collinear_relations, midpoint_relations, prove_binomial
 from .discovery import Discovery, bracket_reducer, components, coordinate_reducer, describe, discover
@@ -53,17 +57,26 @@ from .model import (
     FloatBackend,
     NotSupported,
     coordinate_model,
+    figure_values,
     quantity,
 )
 from .noisy import conclusion_drift, constraint_rank, inconsistency, project
 from .order import Description, build_in_order, constructive_order, reducing_set
 from .proof import Deadline, Proof, Timeout
-from .runner import METHODS, corpus_dir, corpus_paths, load_corpus, prove, prove_all, run_corpus
-from .statement import Statement, StatementSyntaxError, load_statement, parse_statement
+from .runner import METHODS, corpus_dir, corpus_paths, load_corpus, prove, prove_all, run_corpus, run_jobs
+from .statement import Statement, StatementSyntaxError, format_statement, load_statement, parse_statement
 from .vectors import VectorBackend, vector_model
 from .wu import basic_set, characteristic_set, initial, pclass, prem, remainder, split
 
 __all__ = [
+    "AGSyntaxError",
+    "format_statement",
+    "read_defs",
+    "read_problems",
+    "run_ag",
+    "run_jobs",
+    "translate",
+    "figure_values",
     "Description",
     "Discovery",
     "GclcError",
