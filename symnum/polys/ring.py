@@ -403,8 +403,11 @@ class PolyElement:
             num = self.raw.project_to_context(ring.ctx)
             den = None if self.den is None else self.den.project_to_context(ring.ctx)
             return PolyElement(ring, num, den)
+        scale = 1
         if src.kind == "QQ(u)" and self.den is not None and ring.kind != "QQ(u)":
-            raise RingError(f"{self} has a denominator in the parameters: not an element of {ring!r}")
+            if not self.den.is_constant():
+                raise RingError(f"{self} has a denominator in the parameters: not an element of {ring!r}")
+            scale = Fraction(1, int(self.den.leading_coefficient()))  # a number: 1/2 is in QQ
         # another coefficient type (ℤ ↔ ℚ ↔ ℚ(u), or to 𝔽ₚ): one pass over the terms
         index = [ring._index[n] for n in names]
         size = ring.nvars + len(ring.param_names)
@@ -413,7 +416,7 @@ class PolyElement:
             e = [0] * size
             for i, k in zip(index, m, strict=True):
                 e[i] += k
-            terms[tuple(e)] = Fraction(int(c.p), int(c.q)) if isinstance(c, flint.fmpq) else int(c)
+            terms[tuple(e)] = (Fraction(int(c.p), int(c.q)) if isinstance(c, flint.fmpq) else int(c)) * scale
         if ring.kind != "QQ(u)":
             return ring._new(ring.ctx.from_dict({m: ring.number(c) for m, c in terms.items()}))
         den = math.lcm(*(Fraction(c).denominator for c in terms.values())) if terms else 1
@@ -666,7 +669,11 @@ class PolyElement:
         return self.ring._new(self.raw.resultant(other.raw, self.ring.names[self.ring.index(var)]))
 
     def discriminant(self, var):
-        return self.ring._new(self.raw.discriminant(self.ring.names[self.ring.index(var)]))
+        """Discriminant in `var` (FLINT's; 0 for a polynomial free of `var`, as SymPy)."""
+        i = self.ring.index(var)
+        if self.raw.is_zero() or self.raw.degrees()[i] < 1:
+            return self.ring.zero
+        return self.ring._new(self.raw.discriminant(self.ring.names[i]))
 
     def diff(self, var):
         return PolyElement(self.ring, self.raw.derivative(self.ring.index(var)), self.den)
@@ -683,13 +690,14 @@ class PolyElement:
                 raw = raw.subs({R.names[i]: int(v.numerator)})
             elif R.kind == "ZZ":
                 raise RingError(f"{k} = {v}: not an integer (domain ZZ)")
-            else:  # ℚ(u): homogenise, x = a/b gives Σ c_j a^j b^(d−j) / b^d
+            elif not raw.is_zero():  # ℚ(u): homogenise, x = a/b gives Σ c_j a^j b^(d−j) / b^d
                 a, b = R.ctx.constant(v.numerator), R.ctx.constant(v.denominator)
                 parts = split_by_degree(raw, i)
                 d = max(parts)
                 raw = sum((c * a**j * b ** (d - j) for j, c in parts.items()), R.ctx.from_dict({}))
                 den = den * b**d
-        return PolyElement(R, raw, den)
+        # only a ring with parameters keeps a denominator (over GF(p) a fraction is not normalised)
+        return PolyElement(R, raw, den if R.kind == "QQ(u)" else None)
 
     def compose(self, values):
         """Substitute polynomials for variables: ``{var: element}`` (the others unchanged)."""
