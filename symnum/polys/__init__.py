@@ -17,7 +17,8 @@ Examples
 (8, True, True)
 """
 
-from . import modular, systems
+from . import groebner, modular, systems
+from .groebner import eliminate, ideal_member, is_groebner, normal_form, saturation
 from .iterative import IterationResult, inverse_power, power_iteration
 from .quotient import (
     OverdeterminedQuotient,
@@ -71,19 +72,25 @@ __all__ = [
     "bezoutian_eigenvalues",
     "compile_solver",
     "eigen_roots",
+    "eliminate",
+    "groebner",
     "has_roots_at_infinity",
+    "ideal_member",
     "inverse_power",
+    "is_groebner",
     "macaulay_matrix",
     "multiples_matrix",
     "multiplication_matrix",
     "modular",
     "multiplier_sets",
     "newton_polish",
+    "normal_form",
     "normal_set",
     "nullspace_quotient",
     "overdetermined_multiplication_matrix",
     "power_iteration",
     "quotient",
+    "saturation",
     "schur_quotient",
     "solve_system",
     "sylvester",
