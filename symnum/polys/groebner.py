@@ -20,15 +20,29 @@ Rabinowitsch variable for the non-degeneracy conditions; this module computes th
   the pseudo-remainder in ``x_i`` (:func:`~symnum.polys.ring.prem_raw`). The result is the reduced basis
   of the ideal of ℚ(u)[x], each element scaled to a primitive polynomial of ℤ[x, u].
 
-Which algorithm runs where (``method="auto"``), from ``benchmarks/exact_engine.py``: over ``QQ`` and
-``ZZ``, FLINT's own Buchberger (``fmpz_mpoly_vec.buchberger_naive``, no criteria, all in C) is tried
-first within limits on the basis length and coefficient size, and is the fastest where it finishes
-(katsura-5/6, cyclic-5: milliseconds to a second); where it exceeds its limits (it blows up on
-katsura-7 and cyclic-6, and on lex bases), the Gebauer–Möller loop of this module starts again from
-the input (FLINT's partial result past its limits is not always a basis of the ideal). Over
-``GF(p)`` and ``QQ(u)`` only this module's loop applies. ``method="buchberger"`` forces our loop,
-``method="flint"`` FLINT's (``QQ``/``ZZ`` only). A modular route (bases over ``GF(p)`` lifted to ℚ) can
-plug in beside them: the loop is written once over an arithmetic object per domain (:class:`_Arith`).
+Pairs are selected by the sugar degree, then the least lcm, in degree orders; by the least lcm alone
+(the normal strategy) in lex, where the sugar degree lets reductions climb to huge degrees (katsura-4,
+lex: an element of degree 90 where the basis needs 16).
+
+Which algorithm runs where (``method="auto"``), measured (CPU seconds, QQ, grevlex unless said;
+SymPy's ``groebner`` beside): katsura-5 0.017 (SymPy 1.5), cyclic-5 0.021 (0.7), katsura-6 0.13,
+katsura-7 1.5, over GF(32003) cyclic-6 1.6. FLINT's own Buchberger (``fmpz_mpoly_vec.buchberger_naive``,
+no criteria, all in C, not interruptible) is faster on cyclic-5 (0.005) and finishes cyclic-6 over ℚ
+(36 s, the loop here as long), but is 4× slower on katsura-6 and does not finish katsura-7; past its
+limits its partial result is not always a basis of the ideal (katsura-4, lex). So:
+
+* degree orders (``ZZ``, ``QQ``, ``GF(p)``): this module's loop, after an autoreduction of the input;
+* lex over ``ZZ``, ``QQ``, ``GF(p)``: the degrevlex basis first, then the lex loop from it (a Gröbner
+  walk in one step: katsura-4 0.06 s instead of 1.0 s, cyclic-5 0.04 s instead of 0.6 s, SymPy 44 s
+  and 21 s);
+* ``QQ(u)`` (lex only): the loop on the input as given (a triangular set is nearly a basis already).
+
+``method="buchberger"`` forces this module's loop on the input (no degrevlex detour), ``method="flint"``
+FLINT's (``QQ``/``ZZ`` only). Cyclic-6 over ℚ shows what is left: its cost is coefficient growth in the
+reductions (over 𝔽ₚ it takes 1.6 s), the case for a modular route — bases over several 𝔽ₚ
+(:class:`_ModularArith`) lifted to ℚ by Chinese remaindering and rational reconstruction, checked by
+:func:`is_groebner` — which plugs in beside these: the loop is written once over an arithmetic object per
+domain (:class:`_Arith`).
 
 Examples
 --------
@@ -58,9 +72,6 @@ from .ring import (
     prem_raw,
 )
 
-#: limits of FLINT's naive Buchberger before the Gebauer–Möller loop takes over (basis length, terms of
-#: one polynomial, bits of a coefficient)
-FLINT_LIMITS = (60, 4000, 2000)
 RABINOWITSCH = "z_rabinowitsch"
 
 
@@ -278,17 +289,26 @@ def _cofactors(a, b):
 
 
 def _divide_out(f, divisors):
-    """Remainder of `f` by `divisors` over a field: FLINT's division by each, repeated to a fixed point."""
+    """Remainder of `f` by `divisors` over a field: FLINT's division by each, repeated to a fixed point.
+
+    A divisor whose leading exponent exceeds the degrees of the remainder in some variable cannot
+    divide any of its terms: it is skipped without a call (most of them, once the remainder is small).
+    """
+    leads = [(g, g.monomial(0)) for g in divisors]
     r = f
     changed = True
     while changed and not r.is_zero():
         changed = False
-        for g in divisors:
+        degs = r.degrees()
+        for g, lm in leads:
+            if any(a > b for a, b in zip(lm, degs, strict=True)):
+                continue
             q, rem = divmod(r, g)
             if not q.is_zero():
                 r, changed = rem, True
                 if r.is_zero():
                     break
+                degs = r.degrees()
     return r
 
 
@@ -446,7 +466,7 @@ def _reduced(arith, basis, deadline=None):
     return sorted(out, key=lambda f: arith.key(arith.lead(f)), reverse=True)
 
 
-def _flint_buchberger(arith, polys, limits=FLINT_LIMITS):
+def _flint_buchberger(arith, polys, limits=None):
     """FLINT's naive Buchberger in C within `limits`: ``(basis, finished)``."""
     vec = flint.fmpz_mpoly_vec(list(polys), arith.ctx)
     if limits is None:
