@@ -5,7 +5,8 @@ On the same inputs, in one run:
 * pseudo-remainder chains of GCLC's theorems: for each conjecture of ``gclc:GoranPredovicCollection``,
   the triangular set and conclusion of :func:`symnum.proving.model.coordinate_model`, the conclusion
   pseudo-divided successively by A_r, …, A_1 — ``sympy.prem`` on SymPy expressions against the engine's
-  ``prem_raw`` on FLINT polynomials (the same chain, no factor stripped);
+  ``prem_raw`` on FLINT polynomials (the same chain, no factor stripped; chains whose remainders pass
+  100 000 terms are left out, and counted);
 * Gröbner bases (grevlex over ℚ) of katsura-5, katsura-6 and cyclic-5: ``sympy.groebner`` against
   :func:`symnum.polys.groebner.groebner` (both bases checked equal);
 * gcd and factorisation of 5-variable polynomials (seeded random products ``a·c`` and ``b·c``):
@@ -37,6 +38,7 @@ from symnum.proving.model import DegenerateConstruction, NotSupported, coordinat
 
 COLLECTION = "gclc:GoranPredovicCollection"
 TARGET = 20.0
+MAX_TERMS = 100_000
 
 
 class _Cap(Exception):
@@ -79,10 +81,13 @@ def prem_chains(limit=None):
     return out
 
 
-def engine_chain(c, chain):
+def engine_chain(c, chain, max_terms=None):
+    """The successive pseudo-remainders; None once a remainder passes `max_terms` terms."""
     r = c
     for g, i in chain:
         r = prem_raw(r, g, i)
+        if max_terms is not None and len(r) > max_terms:
+            return None
     return r
 
 
@@ -133,11 +138,18 @@ def header():
 
 
 def bench_prem(args):
-    pairs = []
+    pairs, swollen = [], 0
     for _, (c, chain), (ce, chain_e) in prem_chains(args.limit):
+        # without Wu's stripping of the initials' factors a few chains swell to millions of terms
+        # (gigabytes): those are left out of both sides
+        if engine_chain(c, chain, MAX_TERMS) is None:
+            swollen += 1
+            continue
         ours = median_time(lambda c=c, chain=chain: engine_chain(c, chain), args.repeat)
         theirs = sympy_time(lambda ce=ce, chain_e=chain_e: sympy_chain(ce, chain_e), args.sympy_cap)
         pairs.append((ours, theirs))
+    if swollen:
+        print(f"  ({swollen} chains left out: a remainder passes {MAX_TERMS} terms)")
     return row("prem chain (GCLC conclusions)", pairs)
 
 

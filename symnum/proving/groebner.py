@@ -195,6 +195,12 @@ def _leading_terms(basis, width=120):
     return text if len(text) <= width else text[: width - 3] + "..."
 
 
+def _basis_text(basis, width=400):
+    """The basis itself, when it is short enough to read (``; basis: [g1, g2, …]``), else nothing."""
+    text = ", ".join(str(g) for g in basis)
+    return f"; basis: [{text}]" if len(text) <= width else ""
+
+
 def prove_groebner(st, deadline=None):
     """Gröbner method: generic ideal membership over ℚ(u) (Thm 9), Rabinowitsch (Thm 8) for polynomials.
 
@@ -242,6 +248,7 @@ def prove_groebner(st, deadline=None):
         cert.append(
             f"component {k + 1}: the normal form of every conclusion by the reduced Gröbner basis of "
             f"⟨H, 1 − z·s⟩ over ℚ(u) is 0; s = {s}; leading terms of the basis: {_leading_terms(basis)}"
+            + _basis_text(basis)
         )
     ndg = ndg_text + [f"{_short(f)} ≠ 0" for f in sorted(units, key=str)]
     return _proof(st, "groebner", "proved", deadline, ndg=ndg, certificate=cert, trace=trace)
