@@ -54,7 +54,7 @@ def test_every_translated_problem_has_a_false_variant_false_on_the_figure(corpus
         assert st.expect is False and goal != prep.problem.goal
         assert goal_residual(st, goal, prep.translation.names) > FALSE_TOL, prep.name
     # a sample of the variants: no method proves them (the full run is benchmarks/alphageometry.py)
-    sample = [p for p in corpus if p.translation is not None][::23]
+    sample = [p for p in corpus if p.translation is not None][::21]
     rep = run_ag(sample, methods=("wu", "area", "groebner"), timeout=20, variants=True)
     assert rep["variants"]["count"] == len(sample)
     assert all(
