@@ -126,7 +126,9 @@ def test_an_unreadable_problem_file_is_reported(tmp_path, capsys):
 
 
 def test_a_problem_not_translated_is_listed_with_its_construction(monkeypatch):
-    from symnum.proving.alphageometry import translate as T
+    import importlib
+
+    T = importlib.import_module("symnum.proving.alphageometry.translate")
 
     def refuse(e, m, outs):
         raise T.Untranslatable("trisect: refused for this test")
