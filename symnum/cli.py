@@ -33,6 +33,11 @@ def _parser():
     rep.add_argument("--list", action="store_true", help="list the registered items and exit")
     rep.add_argument("--quick", action="store_true", help="reduced repetitions for statistical items")
     rep.add_argument("--json", metavar="FILE", help="also write a machine-readable report")
+    rep.add_argument(
+        "--html",
+        metavar="DIR",
+        help="also write a self-contained HTML report (index.html, a page per item with its figures)",
+    )
     rep.add_argument("--scheduler", metavar="ADDRESS", help="hand sweeps to a Dask cluster (tcp://host:port)")
     rep.add_argument(
         "--executor",
@@ -42,7 +47,7 @@ def _parser():
     )
     rep.add_argument("--seed", type=int, default=0, help="base seed of random experiments (default 0)")
     rep.add_argument("--papers", metavar="DIR", help="papers/ folder (default: the clone's)")
-    rep.add_argument("--no-progress", action="store_true", help="no progress bar")
+    rep.add_argument("--no-progress", "--quiet", action="store_true", help="no progress bar")
     rep.set_defaults(func=_reproduce)
     _add_prove(sub)
     return parser
@@ -90,6 +95,10 @@ def _reproduce(parser, args):
     print(report.table())
     if args.json:
         report.write_json(args.json)
+    if args.html:
+        from symnum.reproduce.html import write_html
+
+        print(f"report: {write_html(report, args.html)}")
     return report.exit_code
 
 

@@ -10,6 +10,7 @@ The comparison is the harness's alone: an item's code never sees the printed val
 from symnum.reproduce.compare import CheckResult, Repetitions, compare
 from symnum.reproduce.expected import Check, ExpectedFileError, ItemValues, load_expected
 from symnum.reproduce.guard import ExpectedAccessError, no_expected_values
+from symnum.reproduce.html import write_html
 from symnum.reproduce.registry import (
     KINDS,
     Item,
@@ -23,7 +24,7 @@ from symnum.reproduce.registry import (
     select,
     unregister,
 )
-from symnum.reproduce.runner import Context, ItemReport, Report, run, run_item
+from symnum.reproduce.runner import Context, ItemReport, Report, run, run_item, versions
 
 __all__ = [
     "KINDS",
@@ -51,4 +52,6 @@ __all__ = [
     "run_item",
     "select",
     "unregister",
+    "versions",
+    "write_html",
 ]

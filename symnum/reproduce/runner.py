@@ -98,6 +98,7 @@ class ItemReport:
     seconds: float
     error: str = ""
     outputs: list = field(default_factory=list)
+    source: str = ""  # where the thesis prints it (the item's ``source`` in expected.toml)
 
     def as_dict(self):
         return {
@@ -109,14 +110,17 @@ class ItemReport:
             "error": self.error,
             "checks": [c.as_dict() for c in self.checks],
             "outputs": self.outputs,
+            "source": self.source,
         }
 
 
 @dataclass
 class Report:
-    """All item reports of one run."""
+    """All item reports of one run, and what the run was (``meta``: seed, quick, executor, start time,
+    seconds, library versions)."""
 
     items: list
+    meta: dict = field(default_factory=dict)
 
     @property
     def exit_code(self):
@@ -134,7 +138,15 @@ class Report:
         ]
 
     def as_dict(self):
-        return {"items": [r.as_dict() for r in self.items]}
+        return {"items": [r.as_dict() for r in self.items], "meta": self.meta}
+
+    def counts(self):
+        """``{"items": {verdict: n}, "checks": {status: n}}`` — what the summary and the HTML report show."""
+        checks = [c for r in self.items for c in r.checks]
+        return {
+            "items": {v: sum(r.verdict == v for r in self.items) for v in ("pass", "fail", "error")},
+            "checks": {s: sum(c.status == s for c in checks) for s in ("pass", "known", "fail")},
+        }
 
     def write_json(self, path):
         return atomic_write(path, json.dumps(self.as_dict(), indent=2, default=str) + "\n")
@@ -169,13 +181,11 @@ class Report:
     def summary(self):
         """Counts of items and checks, then every failed check and every documented difference with its
         reason (the erratum or why the thesis's number cannot be matched)."""
-        counts = {v: sum(r.verdict == v for r in self.items) for v in ("pass", "fail", "error")}
-        checks = [c for r in self.items for c in r.checks]
-        status = {s: sum(c.status == s for c in checks) for s in ("pass", "known", "fail")}
+        counts, status = self.counts()["items"], self.counts()["checks"]
         lines = [
             f"{len(self.items)} items: {counts['pass']} pass, {counts['fail']} fail, "
             f"{counts['error']} error; "
-            f"{len(checks)} checks: {status['pass']} pass, {status['known']} known differences, "
+            f"{sum(status.values())} checks: {status['pass']} pass, {status['known']} known differences, "
             f"{status['fail']} fail"
         ]
         failed = [(r.id, c) for r in self.items for c in r.checks if c.status == "fail"]
@@ -208,12 +218,22 @@ def run_item(item, values, ctx):
     except Exception:
         seconds = time.perf_counter() - start
         return ItemReport(
-            item.id, item.kind, item.title, "error", [], seconds, traceback.format_exc(), ctx.outputs
+            item.id,
+            item.kind,
+            item.title,
+            "error",
+            [],
+            seconds,
+            traceback.format_exc(),
+            ctx.outputs,
+            values.source,
         )
     checks = [_check(c, ours) for c in values.checks]
     verdict = "pass" if all(c.passed for c in checks) else "fail"
     seconds = time.perf_counter() - start
-    return ItemReport(item.id, item.kind, item.title, verdict, checks, seconds, "", ctx.outputs)
+    return ItemReport(
+        item.id, item.kind, item.title, verdict, checks, seconds, "", ctx.outputs, values.source
+    )
 
 
 def _check(check, ours):
@@ -256,6 +276,7 @@ def run(
     registry.discover(root)
     chosen = registry.items() if patterns is None else registry.select(patterns)
     progress = sys.stderr.isatty() if progress is None else progress
+    started, clock = time.strftime("%Y-%m-%dT%H:%M:%S%z"), time.perf_counter()
     expected = {}
     reports = [_broken_report(path, error) for path, error in registry.broken_scripts().items()]
     for item in _progress(chosen, progress):
@@ -264,7 +285,23 @@ def run(
         ctx = Context(item.id, _out(root, out_dir, item.thesis), quick, seed, scheduler, executor, progress)
         reports.append(run_item(item, expected[item.thesis]["items"].get(item.name), ctx))
     _write_thesis_reports(root, reports, out_dir)
-    return Report(reports)
+    meta = {"seed": seed, "quick": quick, "executor": "dask" if scheduler else executor, "started": started,
+            "seconds": round(time.perf_counter() - clock, 1), "versions": versions()}  # fmt: skip
+    return Report(reports, meta)
+
+
+def versions():
+    """Versions of Python and of the libraries the results depend on (for reports)."""
+    import platform
+    from importlib import metadata
+
+    out = {"python": platform.python_version()}
+    for name in ("symnum", "numpy", "scipy", "sympy", "mpmath", "python-flint"):
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
 
 
 def _out(root, out_dir, folder):
@@ -279,11 +316,16 @@ def _broken_report(path, error):
 
 
 def _progress(chosen, on):
+    """The items, through a tqdm bar on stderr showing the current item's id and the elapsed time."""
     if not on:
-        return chosen
+        yield from chosen
+        return
     from tqdm.auto import tqdm
 
-    return tqdm(chosen, desc="reproduce", unit="item", file=sys.stderr)
+    with tqdm(chosen, desc="reproduce", unit="item", file=sys.stderr) as bar:
+        for item in bar:
+            bar.set_description_str(item.id)
+            yield item
 
 
 def _write_thesis_reports(root, reports, out_dir=None):
