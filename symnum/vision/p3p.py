@@ -608,7 +608,9 @@ def poses(world_points, bearings, *, method="fast", tol=1e-9):
         A tuple ``(R, t, mask)`` (unpack it as before) that also carries ``residual`` and ``reason``:
 
         R : ndarray, ``batch + (4, 3, 3)``
+            The rotations, one per slot.
         t : ndarray, ``batch + (4, 3)``
+            The translations.
         mask : ndarray of bool, ``batch + (4,)``
             True where the slot holds a pose whose constraint violation (:func:`pose_residuals`) is
             ≤ `tol`. Degenerate input (collinear points, parallel bearings, NaN) gives an all-False mask.
