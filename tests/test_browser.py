@@ -88,6 +88,13 @@ def report(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def docs(tmp_path_factory):
+    try:
+        import myst_nb  # noqa: F401
+        import sphinx  # noqa: F401
+    except ImportError as exc:
+        if REQUIRED:
+            pytest.fail(f"SYMNUM_REQUIRE_BROWSER=1 but {exc.name} is not installed")
+        pytest.skip(f"{exc.name} is not installed (pip install -e '.[docs]')")
     out = tmp_path_factory.mktemp("docs")
     env = {**os.environ, "SYMNUM_DOCS_QUICK": "1", "MPLBACKEND": "Agg", "OPENBLAS_NUM_THREADS": "1"}
     cmd = [sys.executable, "-m", "sphinx", "-W", "-b", "html", "-q", str(ROOT / "docs"), str(out)]
@@ -153,3 +160,14 @@ def test_docs_landing_page_in_a_browser(browser, docs, artifacts):
     assert len(targets) >= 5  # the guide, notebooks, API, reproduction, errata, corpus
     missing = [str(t) for t in targets if not t.exists()]
     assert not missing
+
+
+def test_every_public_name_has_an_api_page(docs):
+    import importlib
+
+    api = docs.parent / "generated" / "api" / "generated"
+    for sub in ("kernels", "algebra", "polys", "vision", "proving", "rotations", "digital", "experiments",
+                "reproduce"):  # fmt: skip
+        module = importlib.import_module(f"symnum.{sub}")
+        missing = [n for n in module.__all__ if not (api / f"symnum.{sub}.{n}.html").exists()]
+        assert not missing, (sub, missing)
