@@ -115,10 +115,11 @@ class _Elt:
 class _Arith:
     """Raw FLINT arithmetic of Buchberger's loop for one ring (subclasses: per domain)."""
 
-    def __init__(self, ring):
+    def __init__(self, ring, deadline=None):
         self.ring = ring
         self.n = ring.nvars
         self.key = _order_key(ring.order)
+        self.deadline = deadline  # checked inside the long reductions (QQ(u): a Python loop)
 
     def lead(self, f):
         return f.monomial(0)[: self.n]
@@ -143,8 +144,8 @@ class _Arith:
 class _IntegerArith(_Arith):
     """ZZ and QQ: primitive integer representatives; S-polynomials and reductions in C."""
 
-    def __init__(self, ring):
-        super().__init__(ring)
+    def __init__(self, ring, deadline=None):
+        super().__init__(ring, deadline)
         self.ctx = ring.ctx if ring.kind == "ZZ" else _context("ZZ", ring.names, ring.order, None)
         self._vec_elts, self._vec = (), None
 
@@ -179,8 +180,8 @@ class _IntegerArith(_Arith):
 class _ModularArith(_Arith):
     """GF(p): monic polynomials; reduction by repeated division by one polynomial (in C)."""
 
-    def __init__(self, ring):
-        super().__init__(ring)
+    def __init__(self, ring, deadline=None):
+        super().__init__(ring, deadline)
         self.ctx = ring.ctx
 
     def to_raw(self, e):
@@ -205,8 +206,8 @@ class _ModularArith(_Arith):
 class _ParamArith(_Arith):
     """QQ(u): numerators in ℤ[x, u] (lex, x before u); coefficients of x-monomials in ℤ[u]."""
 
-    def __init__(self, ring):
-        super().__init__(ring)
+    def __init__(self, ring, deadline=None):
+        super().__init__(ring, deadline)
         self.ctx = ring.ctx
         self.k = len(ring.param_names)
 
@@ -248,6 +249,8 @@ class _ParamArith(_Arith):
         r = f
         pad = (0,) * self.k
         while not r.is_zero():
+            if self.deadline is not None:
+                self.deadline.check()
             xm, c, rest = self.head(r)
             g = next((e for e in elts if _divides(e.lm, xm)), None)
             if g is None:  # an irreducible x-monomial: move it to the remainder
@@ -319,12 +322,12 @@ def _clear_denominators(f, zctx):
     return zctx.from_dict({m: int(c.p) * (den // int(c.q)) for m, c in terms.items()})
 
 
-def _arith(ring):
+def _arith(ring, deadline=None):
     if ring.kind in ("ZZ", "QQ"):
-        return _IntegerArith(ring)
+        return _IntegerArith(ring, deadline)
     if ring.kind == "GF":
-        return _ModularArith(ring)
-    return _ParamArith(ring)
+        return _ModularArith(ring, deadline)
+    return _ParamArith(ring, deadline)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -537,7 +540,7 @@ def groebner(polys, *, reduced=True, deadline=None, method="auto"):
     ring, polys = _common_ring(polys)
     if method not in ("auto", "buchberger", "flint"):
         raise ValueError(f"unknown method {method!r}: 'auto', 'buchberger' or 'flint'")
-    arith = _arith(ring)
+    arith = _arith(ring, deadline)
     raw = [arith.to_raw(p) for p in polys if not p.is_zero()]
     if not raw:
         return []
@@ -561,7 +564,7 @@ def _basis(arith, raw, deadline, method):
     if method == "auto" and ring.order == "lex" and ring.kind != "QQ(u)":
         # lex by way of the degrevlex basis (a Gröbner walk in one step): the lex loop started from
         # the input climbs to huge degrees (katsura-4: 1.4 s; from its degrevlex basis 0.05 s)
-        grev = _arith(PolyRing(ring.symbols, ring.domain, "degrevlex"))
+        grev = _arith(PolyRing(ring.symbols, ring.domain, "degrevlex"), deadline)
         first = _basis(grev, [f.project_to_context(grev.ctx) for f in raw], deadline, method)
         if len(first) == 1 and grev.is_unit(first[0]):
             return [first[0].project_to_context(arith.ctx)]
@@ -595,7 +598,7 @@ def normal_form(f, basis, deadline=None):
         return f
     if ring.kind == "QQ" or ring.kind == "GF":
         return ring._new(_divide_out(f.raw, [g.raw for g in _by_key(ring, basis)]))
-    arith = _arith(ring)
+    arith = _arith(ring, deadline)
     elts = sorted((arith.elt(arith.to_raw(g)) for g in basis), key=lambda e: e.key)
     if ring.kind == "ZZ":
         return ring._new(arith.reduce(f.raw, elts))
@@ -620,7 +623,7 @@ def is_groebner(basis, deadline=None):
     (False, True)
     """
     ring, basis = _common_ring(basis, "is_groebner")
-    arith = _arith(ring)
+    arith = _arith(ring, deadline)
     elts = sorted((arith.elt(arith.to_raw(g)) for g in basis if not g.is_zero()), key=lambda e: e.key)
     pending = {(i, j) for j in range(len(elts)) for i in range(j)}
     for i, j in sorted(pending, key=lambda p: arith.key(_lcm(elts[p[0]].lm, elts[p[1]].lm))):
