@@ -503,19 +503,20 @@ class _FigureBranch:
         t_fig = self.figure.get(str(t))
         if t_fig is None:
             return None
-        best = None
+        found = []
         for sign in (1, -1):  # t = (−b + ±√D) / 2a, the sign of the figure's root
             num = -(rho.den * b) + sign * rho.num
             den = 2 * a * rho.den
             value_den = self._at(den)
             if value_den == 0:
-                continue
-            err = abs(self._at(num) / value_den - t_fig)
-            if best is None or err < best[0]:
-                best = (err, sign, num, den)
-        if best is None or best[0] > 1e-6 * max(1.0, abs(t_fig)):
+                return None
+            found.append((abs(self._at(num) / value_den - t_fig), sign, num, den))
+        found.sort(key=lambda f: f[0])
+        scale = max(1.0, abs(t_fig))
+        # the figure's root, and the other root clearly away from it (not a figure near a double root)
+        if found[0][0] > 1e-6 * scale or found[1][0] < 1e-3 * scale:
             return None
-        _, sign, num, den = best
+        _, sign, num, den = found[0]
         gen = self.ring.ctx.gen(self.ring.index(t))
         poly = den * gen - num
         value = FracElement(self.b.field, num, den)
