@@ -2,6 +2,7 @@
 the command line (``symnum prove --ag``), ``.thm`` conversion and the executors."""
 
 import json
+import math
 
 import pytest
 
@@ -9,6 +10,7 @@ from symnum.proving.alphageometry import sketch as S
 from symnum.proving.alphageometry.corpus import (
     FALSE_TOL,
     HOLD_TOL,
+    degenerate_goal,
     false_variant,
     goal_residual,
     load,
@@ -51,7 +53,7 @@ def test_every_translated_problem_has_a_false_variant_false_on_the_figure(corpus
         if prep.translation is None:
             continue
         goal, st = false_variant(prep)
-        assert st.expect is False and goal != prep.problem.goal
+        assert st.expect is False and goal != prep.problem.goal and not degenerate_goal(goal)
         assert goal_residual(st, goal, prep.translation.names) > FALSE_TOL, prep.name
     # a sample of the variants: no method proves them (the full run is benchmarks/alphageometry.py)
     sample = [p for p in corpus if p.translation is not None][::21]
@@ -61,6 +63,7 @@ def test_every_translated_problem_has_a_false_variant_false_on_the_figure(corpus
         v["statement_residual"] > FALSE_TOL for v in (r["figure"] for r in rep["variants"]["statements"])
     )
     assert rep["variants"]["proved"] == {"wu": 0, "area": 0, "groebner": 0}
+    assert rep["problems"]["figure_conflicts"] == 0  # no method said "proved" before the figure's guard
     assert rep["summary"]["wu"]["proved"] == len(sample)
 
 
@@ -175,3 +178,13 @@ def test_a_dask_cluster_gives_the_same_results(corpus):
                                   dashboard_address=None) as cluster:  # fmt: skip
         remote = [p.status for p in run_jobs(jobs, address=cluster.scheduler_address)]
     assert remote == [p.status for p in run_jobs(jobs)]
+
+
+def test_vacuous_goals_are_not_variants():
+    from symnum.proving.alphageometry.reader import Construction
+
+    assert degenerate_goal(Construction("perp", ("a", "a", "b", "c")))
+    assert degenerate_goal(Construction("coll", ("a", "b", "a")))
+    assert degenerate_goal(Construction("simtri", ("a", "b", "a", "c", "d", "e")))
+    assert not degenerate_goal(Construction("eqangle", ("a", "b", "a", "c", "d", "e", "d", "f")))
+    assert math.isnan(S.residual("perp", [0j, 0j, 1j, 2j]))

@@ -131,21 +131,39 @@ def prepare_all(problems, defs, seed=0, branches=True):
 # false variants
 
 
+#: goals made of segments (pairs of points): a segment with equal ends makes them vacuous
+SEGMENTS = {"para", "perp", "cong", "eqangle", "eqratio"}
+
+
+def degenerate_goal(goal):
+    """True when a goal is vacuous as written: a segment of two equal points (``perp a a b c``), or a
+    repeated point where distinct ones are meant (``coll a a b``, a triangle ``a a b``)."""
+    args = goal.args
+    if goal.name in SEGMENTS:
+        return any(args[i] == args[i + 1] for i in range(0, len(args), 2))
+    if goal.name in ("simtri", "contri"):
+        return len(set(args[:3])) < 3 or len(set(args[3:])) < 3
+    return len(set(args)) < len(args)
+
+
 def _variant_goals(goal, others):
-    """Goals with two positions swapped (then one goal point swapped with a point outside the goal)."""
+    """Goals with two positions swapped (then one goal point replaced by a point outside the goal),
+    vacuous ones left out."""
     args = list(goal.args)
+    out = []
     for i in range(len(args)):
         for j in range(i + 1, len(args)):
             if args[i] != args[j]:
                 new = list(args)
                 new[i], new[j] = new[j], new[i]
-                yield Construction(goal.name, tuple(new)), (args[i], args[j])
+                out.append((Construction(goal.name, tuple(new)), (args[i], args[j])))
     for i in range(len(args)):
         for p in others:
             if p not in args:
                 new = list(args)
                 new[i] = p
-                yield Construction(goal.name, tuple(new)), (args[i], p)
+                out.append((Construction(goal.name, tuple(new)), (args[i], p)))
+    return [(g, pair) for g, pair in out if not degenerate_goal(g)]
 
 
 def false_variant(prepared):

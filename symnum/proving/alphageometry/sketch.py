@@ -516,7 +516,7 @@ def _angle(u, v):
 
 
 def _sine(u, v):
-    return abs(_cross(u, v)) / (abs(u) * abs(v)) if u and v else 1.0
+    return abs(_cross(u, v)) / (abs(u) * abs(v)) if u and v else math.nan
 
 
 def _rel(x, y):
@@ -533,12 +533,16 @@ def residual(name, pts):
     """
     p = pts
     if name == "coll":
-        return max((_sine(p[1] - p[0], q - p[0]) for q in p[2:] if q != p[0]), default=0.0)
+        distinct = list(dict.fromkeys(p))
+        if len(distinct) < 3:
+            return 0.0
+        a, b = distinct[:2]
+        return max(_sine(b - a, q - a) for q in distinct[2:])
     if name == "para":
         return _sine(p[1] - p[0], p[3] - p[2])
     if name == "perp":
         u, v = p[1] - p[0], p[3] - p[2]
-        return abs(_dot(u, v)) / (abs(u) * abs(v)) if u and v else 1.0
+        return abs(_dot(u, v)) / (abs(u) * abs(v)) if u and v else math.nan
     if name == "cong":
         return _rel(abs(p[1] - p[0]), abs(p[3] - p[2]))
     if name == "cyclic":
@@ -548,6 +552,8 @@ def residual(name, pts):
         return max((_rel(abs(q - o), r) for q in distinct[3:]), default=0.0)
     if name == "eqangle":
         u, v, w, z = (p[2 * i + 1] - p[2 * i] for i in range(4))
+        if not (u and v and w and z):
+            return math.nan  # a segment of two equal points: no angle
         return abs(_angle(u, v) - _angle(w, z)) / 2
     if name == "eqratio":
         ab, cd, ef, gh = (abs(p[2 * i + 1] - p[2 * i]) for i in range(4))
