@@ -380,18 +380,18 @@ def format_row(row, methods):
 def format_summary(rep, methods):
     """The per-method summary, the problem counts, the unsupported constructions and the unproved list."""
     s = rep["summary"]
-    cols = ("proved", "disproved", "unknown", "timeout", "error")
+    cols = ("proved", "not_proved", "disproved", "unknown", "timeout", "error")
     lines = [
         "",
         f"{'method':10s} "
-        + " ".join(f"{c:>9s}" for c in cols)
+        + " ".join(f"{c.replace('_', ' '):>10s}" for c in cols)
         + f" {'median s':>9s} {'median proof s':>14s} {'max s':>7s}",
     ]
     for m in methods:
         r = s[m]
         lines.append(
             f"{m:10s} "
-            + " ".join(f"{r[c]:9d}" for c in cols)
+            + " ".join(f"{r[c]:10d}" for c in cols)
             + f" {r['median_seconds']:9.3f} {r['median_proof_seconds']:14.3f} {r['max_seconds']:7.2f}"
         )
     p = rep["problems"]
