@@ -89,7 +89,9 @@ def item(id, *, kind, title=""):
         raise ValueError(f"item {id}: kind {kind!r} is not one of {', '.join(KINDS)}")
 
     def register(func):
-        path = os.path.abspath(getattr(sys.modules.get(func.__module__), "__file__", "") or "")
+        # A script executed from a spec without a sys.modules entry still has its code's file name.
+        module_file = getattr(sys.modules.get(func.__module__), "__file__", "")
+        path = os.path.abspath(module_file or func.__code__.co_filename)
         old = _REGISTRY.get(id)
         # The same script loaded twice (run as __main__, then discovered) is not a conflict.
         if old is not None and old.path != path:

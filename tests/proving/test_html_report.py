@@ -102,4 +102,4 @@ def test_cli_gclc_html_and_file_figure(tmp_path):
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "m.svg").read_text().startswith("<?xml")
     done = _symnum("prove", "midline.thm", "--html", "out2", cwd=tmp_path)
-    assert done.returncode == 2 and "--html goes with --corpus or --gclc" in done.stderr
+    assert done.returncode == 2 and "--html goes with --corpus, --gclc or --ag" in done.stderr
