@@ -1,121 +1,364 @@
 """The mutation job (issue 17): mutmut over the modules the reproduction items exercise, against the items
-(``symnum reproduce --quick``, one test per item: tests/reproduce/test_items_gate.py) and the module's tests.
+(``symnum reproduce --quick``, one test per item: tests/reproduce/test_items_gate.py), the module's tests,
+its property tests and its docstring examples (.ci/mutation_doctests.py).
 
 Run it through ``.ci/run-mutation`` (a fresh clone: mutmut rewrites the files it mutates). Here, in that
 clone: for each group, write the ``[mutmut]`` section of setup.cfg, run ``mutmut run``, read its results
-(``mutants/**/*.meta``) and write ``mutation-report/<group>.md`` (score per file, every surviving mutant with
-its diff) and ``mutation-report/summary.md``. The score is killed / all mutants of the group's files: a
-mutant no selected test reaches counts as not killed, a timeout as killed.
+(``mutants/**/*.meta``) and write ``mutation-report/<group>.md`` (the counts per file, every mutant not
+killed with its diff) and ``mutation-report/summary.md``.
+
+mutmut maps each function to the tests that call it (a first run of the whole selection through its
+trampolines) and runs, for each mutant, only those tests, fastest first, stopping at the first failure.
+
+Counting. *killed*: a selected test failed, or timed out / crashed (mutmut's timeout is 15x the tests' own
+time); *equivalent*: listed in .ci/mutation-equivalent.toml with the reason, and the mutated line recorded
+there is still the mutant's line (else the entry is stale and the mutant counts as survived); *survived*:
+every test reaching it passed; *not reached*: no selected test calls the function; *not run*: the run
+stopped before it. The raw score is killed / all; the adjusted score killed / (all - equivalent).
+
+Sampling. ``--sample N`` runs, in each file, a seeded uniform sample of N of its mutants (every mutant
+when the file has fewer) and counts only those: the score is then an estimate, reported with its 95 %
+Wilson interval. The sample is a function of the mutants' names only (sorted, shuffled with a fixed seed),
+so a rerun or a report finds the same sample; it is stored in mutants/sample.json.
 
     python .ci/mutation.py digital rotations      # groups; none: every group
+    python .ci/mutation.py --sample 150 vision    # a seeded sample of 150 mutants per file
+    python .ci/mutation.py --rerun digital        # keep mutants/, rerun only the mutants not killed
+    python .ci/mutation.py --rerun --sample 150 vision  # keep mutants/, sample them, run the sample
+    python .ci/mutation.py --report digital       # only rewrite the report from mutants/
+    python .ci/mutation.py --summary              # only mutation-report/summary.md, from the groups' reports
 """
 
 import json
+import math
+import os
+import random
 import re
 import subprocess
 import sys
 import time
 from pathlib import Path
 
-GATE = "tests/reproduce/test_items_gate.py::test_item_passes"
-PART2 = ["fig-4.5", "fig-4.6", "fig-4.7", "fig-4.8", "fig-5.1", "fig-5.2", "fig-5.3", "fig-5.5", "fig-5.6",
-         "fig-5.7", "order"]  # fmt: skip
+import tomllib
+
+GATE = "tests/reproduce/test_items_gate.py"
+DOCTESTS = ".ci/mutation_doctests.py"
+EQUIVALENT = Path(".ci/mutation-equivalent.toml")
+# The exhaustive study of App. E (10^4 radii x 20 scales, ~10 minutes): its reduced versions are selected.
+SWEEP_FULL = "tests/digital/test_digital_sweep.py::test_exhaustive_sweep_every_radius_to_10_000_every_k_to_20"
+# The 10^6-pose P3P runs (a minute each) repeat the 2x10^4-pose test of the same code path at a finer rate.
+P3P_MILLION = "tests/vision/test_p3p.py::test_random_poses_million"
 GROUPS = {
     "digital": {
-        "mutate": ["symnum/digital/*"],
-        "tests": ["tests/digital/test_digital_checks.py", "tests/digital/test_digital_core.py"],
-        "items": [f"richard2011:{i}" for i in PART2],
+        "mutate": ["symnum/digital/*.py"],
+        "skip": ["symnum/digital/__init__.py"],
+        "tests": ["tests/digital", "tests/property/test_digital.py"],
+        "deselect": [SWEEP_FULL],
     },
     "rotations": {
-        "mutate": [f"symnum/rotations/{m}.py" for m in ("three_d", "decompose", "isoclinic")],
-        "tests": ["tests/rotations/test_spec_checks.py", "tests/rotations/test_three_d.py"],
-        "items": [f"richard2011:{i}" for i in ("examples", "fig-1.4", "fig-3.2", "fig-3.3")],
+        "mutate": ["symnum/rotations/*.py"],
+        "skip": ["symnum/rotations/__init__.py"],
+        "tests": ["tests/rotations", "tests/property/test_decompose.py", "tests/property/test_validity.py"],
+        "deselect": [],
     },
     "vision": {
         "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "kruppa", "camera")],
-        "tests": [f"tests/vision/test_{m}.py" for m in ("p3p", "kruppa", "camera_epipolar")],
-        "items": [f"bondyfalat2000:{i}" for i in ("table-2.1", "fig-2.2", "table-2.3", "table-2.4", "fig-2.6",
-                                                  "fig-2.7")],
+        "skip": [],
+        "tests": ["tests/vision", "tests/property/test_p3p.py"],
+        "deselect": [P3P_MILLION],
     },
     "polys": {
-        "mutate": [f"symnum/polys/{m}.py" for m in ("resultants", "quotient", "solve", "iterative", "_core",
-                                                     "_linalg")],
-        "tests": [f"tests/polys/test_{m}.py" for m in ("resultants", "iterative", "solve")],
-        "items": [f"bondyfalat2000:{i}" for i in ("example-1", "sing", "table-1.1", "table-2.1")],
+        "mutate": ["symnum/polys/*.py"],
+        "skip": ["symnum/polys/__init__.py"],
+        "tests": ["tests/polys", "tests/property/test_solve_system.py"],
+        "deselect": [],
     },
 }  # fmt: skip
-KILLED = {1, 3, 36, 24, -24, 152, 255, 37}
-SURVIVED = {0, 5, 33, 34, 35}
+# mutmut's exit codes (mutmut/stats.py): 1, 3 a test failed; 36, ±24, 152, 255 timeout (SIGXCPU); -9 the
+# hard CPU limit's SIGKILL, -11 a crash; 37 a type check (unused here).
+# 5 pytest collected no test; 2 interrupted, 34 skipped: run again by --rerun.
+KILLED = {1, 3, 37}
+TIMEOUT = {36, 24, -24, 152, 255, -9, -11}
+SURVIVED = {0, 35}
+NO_TESTS = {33, 5}
+NOT_KILLED = SURVIVED | NO_TESTS | {None, 2, 34}
+SAMPLE = Path("mutants/sample.json")
+SAMPLE_SEED = 17
+
+
+def module_name(path):
+    return str(path)[: -len(".py")].replace("/", ".").removesuffix(".__init__")
+
+
+def mutated_files(spec):
+    files = sorted({p for g in spec["mutate"] for p in Path().glob(g)})
+    return [p for p in files if str(p) not in spec["skip"]]
 
 
 def configure(group):
+    """Write the group's [mutmut] section into setup.cfg (the clone's copy)."""
     spec = GROUPS[group]
-    lines = ["[mutmut]", "source_paths = symnum", "also_copy = papers/", "only_mutate ="]
+    lines = ["[mutmut]", "source_paths = symnum", "also_copy =", "    papers/", "    .ci/", "only_mutate ="]
     lines += [f"    {g}" for g in spec["mutate"]]
-    lines += ["pytest_add_cli_args =", "    --runslow", "    -p", "    no:cacheprovider", "    -q"]
+    lines += ["do_not_mutate ="] + [f"    {g}" for g in spec["skip"]]
+    # one profile for every run: hypothesis's 200 examples from a fixed seed (--runslow would pick 5000)
+    lines += ["pytest_add_cli_args ="]
+    lines += [f"    {a}" for a in ("--runslow", "-p", "no:cacheprovider", "-q", "--hypothesis-profile=symnum",
+                                   "--hypothesis-seed=0")]  # fmt: skip
     lines += ["pytest_add_cli_args_test_selection ="] + [f"    {t}" for t in spec["tests"]]
-    lines += [f"    {GATE}[{i}]" for i in spec["items"]]
+    lines += [f"    --deselect={t}" for t in spec["deselect"]]
+    lines += [f"    {DOCTESTS}", f"    {GATE}"]
     cfg = Path("setup.cfg")
     text = re.sub(r"\n\[mutmut\]\n(?:.*\n?)*?(?=\n\[|\Z)", "\n", cfg.read_text())
     cfg.write_text(text.rstrip() + "\n\n" + "\n".join(lines) + "\n")
+    os.environ["SYMNUM_MUTATION_DOCTESTS"] = " ".join(module_name(p) for p in mutated_files(spec))
 
 
 def results(spec):
-    """{file: {mutant key: exit code}} for the group's files, from mutmut's .meta files."""
+    """{file: {mutant name: exit code}} for the group's files, from mutmut's .meta files (only the sampled
+    mutants when the group was sampled)."""
+    sample = set(json.loads(SAMPLE.read_text())["names"]) if SAMPLE.exists() else None
     out = {}
-    for meta in sorted(Path("mutants").rglob("*.py.meta")):
-        source = str(meta.relative_to("mutants"))[: -len(".meta")]
-        if any(Path(source).match(g) for g in spec["mutate"]):
-            out[source] = json.loads(meta.read_text())["exit_code_by_key"]
+    for path in mutated_files(spec):
+        meta = Path("mutants") / f"{path}.meta"
+        if meta.exists():
+            codes = json.loads(meta.read_text())["exit_code_by_key"]
+            out[str(path)] = {k: c for k, c in codes.items() if sample is None or k in sample}
     return out
 
 
-def show(key):
-    done = subprocess.run([sys.executable, "-m", "mutmut", "show", key], capture_output=True, text=True)
-    return done.stdout.strip()
+def draw_sample(by_file, size):
+    """A seeded uniform sample of `size` mutants per file (a function of the names only)."""
+    names = []
+    for source in sorted(by_file):
+        keys = sorted(by_file[source])
+        random.Random(f"{SAMPLE_SEED}:{source}").shuffle(keys)
+        names += keys[:size]
+    SAMPLE.write_text(json.dumps({"size": size, "seed": SAMPLE_SEED, "names": sorted(names)}, indent=1))
+    return names
 
 
-def run_group(group, children):
-    configure(group)
-    subprocess.run(["rm", "-rf", "mutants"], check=True)
-    start = time.time()
-    subprocess.run([sys.executable, "-m", "mutmut", "run", "--max-children", str(children)], check=False)
-    seconds = time.time() - start
-    by_file = results(GROUPS[group])
-    rows, survivors = [], []
+def generate():
+    """Let mutmut write the mutants (and their .meta files) without running a test: a filter that matches
+    no mutant makes it stop right after generation."""
+    subprocess.run([str(mutmut_script()), "run", "no-such-mutant"], check=False, capture_output=True)
+
+
+def mutmut_script():
+    return Path(sys.executable).parent / "mutmut"  # the script: `python -m mutmut` re-imports itself
+
+
+def wilson(k, n, z=1.96):
+    """The 95 % Wilson score interval of a proportion k / n."""
+    if n == 0:
+        return 0.0, 1.0
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def diffs(keys):
+    """{mutant name: unified diff}: mutmut's own diff, in this process (`mutmut show` per mutant is slow)."""
+    from mutmut.mutation.diff_apply import find_mutant, get_diff_for_mutant
+
+    out = {}
+    for key in keys:
+        try:
+            out[key] = get_diff_for_mutant(key, path=find_mutant(key).path).strip()
+        except Exception as exc:  # a stale or odd mutant: say so in the report, keep going
+            out[key] = f"(no diff: {exc})"
+    return out
+
+
+def mutated_lines(diff):
+    return [
+        line[1:].strip() for line in diff.splitlines() if line.startswith("+") and not line.startswith("+++")
+    ]
+
+
+def load_equivalent():
+    if not EQUIVALENT.exists():
+        return {}
+    return tomllib.loads(EQUIVALENT.read_text())
+
+
+def classify(by_file):
+    """Per file: counts and the list of (mutant, status, diff, reason) not killed."""
+    equivalent = load_equivalent()
+    open_keys = [k for codes in by_file.values() for k, c in codes.items() if c in NOT_KILLED]
+    listed = [k for k in equivalent if any(k in codes for codes in by_file.values())]
+    diff_of = diffs(sorted(set(open_keys) | set(listed)))
+    rows, open_mutants, problems = [], [], []
     for source, codes in by_file.items():
-        killed = sum(c in KILLED for c in codes.values())
-        missed = [k for k, c in codes.items() if c in SURVIVED or c is None]
-        rows.append((source, len(codes), killed, len(missed)))
-        survivors += [(source, k, codes[k]) for k in missed]
-    total, killed = sum(r[1] for r in rows), sum(r[2] for r in rows)
-    report = [f"# Mutation testing: {group}", "",
-              f"{total} mutants, {killed} killed: score {killed / max(total, 1):.1%}; "
-              f"{seconds / 60:.1f} min wall ({children} worker(s)).", "",
-              "| file | mutants | killed | not killed | score |", "|---|---|---|---|---|"]  # fmt: skip
-    report += [f"| `{s}` | {n} | {k} | {m} | {k / max(n, 1):.1%} |" for s, n, k, m in rows]
-    report += ["", "## Not killed (exit code: 0 survived, 33 no test reaches it, None not run)", ""]
-    for _source, key, code in survivors:
-        report += [f"### `{key}` ({code})", "", "```diff", show(key), "```", ""]
+        n = dict.fromkeys(("all", "killed", "timeout", "equivalent", "survived", "no_tests", "not_run"), 0)
+        for key, code in codes.items():
+            n["all"] += 1
+            entry = equivalent.get(key)
+            if code in KILLED | TIMEOUT:
+                n["killed" if code in KILLED else "timeout"] += 1
+                if entry:
+                    problems.append(f"`{key}` is listed as equivalent but a test kills it ({code})")
+                continue
+            if code in SURVIVED and entry:
+                if entry.get("mutated", "").strip() in mutated_lines(diff_of[key]):
+                    n["equivalent"] += 1
+                    continue
+                problems.append(
+                    f"`{key}`: the equivalence entry is stale (its mutated line is not the mutant's)"
+                )
+            status = "survived" if code in SURVIVED else "no_tests" if code in NO_TESTS else "not_run"
+            n[status] += 1
+            open_mutants.append((source, key, status, diff_of.get(key, "")))
+        rows.append((source, n))
+    return rows, open_mutants, problems
+
+
+def score(n):
+    killed = n["killed"] + n["timeout"]
+    raw = killed / max(n["all"], 1)
+    adjusted = killed / max(n["all"] - n["equivalent"], 1)
+    return killed, raw, adjusted
+
+
+def total(rows):
+    out = dict.fromkeys(rows[0][1], 0) if rows else {}
+    for _, n in rows:
+        for k, v in n.items():
+            out[k] += v
+    return out
+
+
+TABLE_HEAD = [
+    "| file | mutants | killed (timeout) | equivalent | survived | not reached | not run | raw | adjusted |"
+    " 95 % interval |",
+    "|---|---|---|---|---|---|---|---|---|---|",
+]
+
+
+def table_row(name, n):
+    killed, raw, adjusted = score(n)
+    low, high = wilson(killed, n["all"] - n["equivalent"])
+    interval = f"{low:.0%}–{high:.0%}" if n.get("population", n["all"]) > n["all"] else "exact"
+    mutants = f"{n['all']} of {n['population']}" if n.get("population", n["all"]) > n["all"] else n["all"]
+    return (f"| {name} | {mutants} | {killed} ({n['timeout']}) | {n['equivalent']} | {n['survived']} | "
+            f"{n['no_tests']} | {n['not_run']} | {raw:.1%} | {adjusted:.1%} | {interval} |")  # fmt: skip
+
+
+def population(spec):
+    """{file: number of mutants} over every mutant of the group's files (sampled or not)."""
+    out = {}
+    for path in mutated_files(spec):
+        meta = Path("mutants") / f"{path}.meta"
+        if meta.exists():
+            out[str(path)] = len(json.loads(meta.read_text())["exit_code_by_key"])
+    return out
+
+
+def write_report(group, seconds, children, add_to_previous=False):
+    """mutation-report/<group>.md and .json. `seconds`: this run's wall time (None: a report rewrite, which
+    keeps the recorded time; `add_to_previous`: a rerun, whose time adds to the recorded one)."""
+    rows, open_mutants, problems = classify(results(GROUPS[group]))
+    sizes = population(GROUPS[group])
+    for source, n in rows:
+        n["population"] = sizes.get(source, n["all"])
+    all_n = total(rows)
     out = Path("mutation-report")
     out.mkdir(exist_ok=True)
+    previous = out / f"{group}.json"
+    recorded = json.loads(previous.read_text()).get("seconds") if previous.exists() else None
+    if seconds is None:
+        seconds = recorded
+    elif add_to_previous and recorded is not None:
+        seconds += recorded
+    report = [f"# Mutation testing: {group}", ""]
+    if seconds is not None:
+        report += [f"{seconds / 60:.1f} min wall ({children} worker(s)), reruns included.", ""]
+    if SAMPLE.exists():
+        size = json.loads(SAMPLE.read_text())["size"]
+        note = (f"A seeded uniform sample of {size} mutants per file (seed {SAMPLE_SEED}): the counts are of "
+                "the sampled mutants, the score an estimate (95 % Wilson interval).")  # fmt: skip
+        report += [note, ""]
+    report += TABLE_HEAD + [table_row(f"`{s}`", n) for s, n in rows] + [table_row("all", all_n), ""]
+    report += ["raw = killed / mutants; adjusted = killed / (mutants - equivalent) "
+               "(equivalent: .ci/mutation-equivalent.toml, with the reasons).", ""]  # fmt: skip
+    if problems:
+        report += ["## Problems in the equivalence list", ""] + [f"- {p}" for p in problems] + [""]
+    report += ["## Not killed", ""]
+    for _source, key, status, diff in open_mutants:
+        report += [f"### `{key}` ({status})", "", "```diff", diff, "```", ""]
     (out / f"{group}.md").write_text("\n".join(report) + "\n")
-    return group, total, killed, seconds
+    summary = {"rows": rows, "total": all_n, "seconds": seconds, "problems": problems,
+               "open": [k for _, k, _, _ in open_mutants]}  # fmt: skip
+    previous.write_text(json.dumps(summary, indent=1))
+    return group, all_n, seconds
+
+
+def run_group(group, children, rerun=False, sample=None):
+    configure(group)
+    names = []
+    if rerun:
+        if sample and not SAMPLE.exists():  # sample a full run's mutants (its test map is kept)
+            draw_sample(results(GROUPS[group]), sample)
+        by_file = results(GROUPS[group])
+        names = [k for codes in by_file.values() for k, c in codes.items() if c in NOT_KILLED]
+        if not names:
+            return write_report(group, 0.0, children, add_to_previous=True)
+    else:
+        subprocess.run(["rm", "-rf", "mutants"], check=True)
+        if sample:
+            generate()
+            names = draw_sample(results(GROUPS[group]), sample)
+    start = time.time()
+    cmd = [str(mutmut_script()), "run", "--max-children", str(children), *names]
+    Path("mutants").mkdir(exist_ok=True)
+    with open(f"mutants/mutmut-{group}.log", "w") as log:  # its progress line is long: kept out of CI logs
+        subprocess.run(cmd, check=False, stdout=log, stderr=subprocess.STDOUT)
+    return write_report(group, time.time() - start, children, add_to_previous=rerun)
 
 
 def main(argv):
-    children = 1
-    if argv[:1] == ["--children"]:
-        children, argv = int(argv[1]), argv[2:]
-    groups = argv or list(GROUPS)
+    children, mode, sample = 1, "run", None
+    while argv[:1] and argv[0].startswith("--"):
+        flag, argv = argv[0], argv[1:]
+        if flag in ("--children", "--sample"):
+            if not argv[:1] or not argv[0].isdigit() or int(argv[0]) < 1:
+                raise SystemExit(f"{flag} expects a positive integer, got {argv[:1] or 'nothing'}")
+            value, argv = int(argv[0]), argv[1:]
+            children, sample = (value, sample) if flag == "--children" else (children, value)
+        elif flag in ("--rerun", "--report", "--summary"):
+            mode = flag[2:]
+        else:
+            raise SystemExit(
+                f"unknown option {flag}; known: --children N, --sample N, --rerun, --report, --summary"
+            )
+    groups = [] if mode == "summary" else argv or list(GROUPS)
     unknown = sorted(set(groups) - set(GROUPS))
     if unknown:
         raise SystemExit(f"unknown group(s) {unknown}; known: {', '.join(GROUPS)}")
-    done = [run_group(g, children) for g in groups]
-    lines = ["| group | mutants | killed | score | minutes |", "|---|---|---|---|---|"]
-    lines += [f"| {g} | {n} | {k} | {k / max(n, 1):.1%} | {s / 60:.1f} |" for g, n, k, s in done]
+    for g in groups:
+        if mode == "report":
+            write_report(g, None, children)
+        else:
+            run_group(g, children, rerun=mode == "rerun", sample=sample)
+    write_summary()
+
+
+def write_summary():
+    """mutation-report/summary.md from every group's report present (groups may run separately): a row per
+    file and per group."""
+    lines = ["# Mutation testing", ""]
+    for g in GROUPS:
+        path = Path("mutation-report") / f"{g}.json"
+        if not path.exists():
+            continue
+        data = json.loads(path.read_text())
+        minutes = "?" if data["seconds"] is None else f"{data['seconds'] / 60:.0f}"
+        lines += [f"## {g} ({minutes} min)", ""] + TABLE_HEAD
+        lines += [table_row(f"`{source}`", n) for source, n in data["rows"]]
+        lines += [table_row(f"{g}: all", data["total"]), ""]
     summary = Path("mutation-report") / "summary.md"
-    summary.write_text("# Mutation testing\n\n" + "\n".join(lines) + "\n")
+    summary.write_text("\n".join(lines) + "\n")
     print(summary.read_text())
 
 
