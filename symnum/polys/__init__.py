@@ -17,7 +17,8 @@ Examples
 (8, True, True)
 """
 
-from . import groebner, modular, systems
+from . import certify, gbsolve, groebner, modular, systems
+from .gbsolve import groebner_quotient, hilbert_dimension, modular_dimension
 from .groebner import eliminate, ideal_member, is_groebner, normal_form, saturation
 from .iterative import IterationResult, inverse_power, power_iteration
 from .quotient import (
@@ -42,11 +43,14 @@ from .resultants import (
 from .solve import (
     IllPosedError,
     InconsistentSystemError,
+    InputError,
     PositiveDimensionalError,
     Quotient,
     Solutions,
+    SolverBudgetError,
     SolverError,
     eigen_roots,
+    groebner_roots,
     newton_polish,
     nullspace_quotient,
     quotient,
@@ -58,6 +62,7 @@ from .template import SolverTemplate, compile_solver
 __all__ = [
     "IllPosedError",
     "InconsistentSystemError",
+    "InputError",
     "IterationResult",
     "MacaulayMatrix",
     "OverdeterminedQuotient",
@@ -65,16 +70,22 @@ __all__ = [
     "Quotient",
     "SingularBlockError",
     "Solutions",
+    "SolverBudgetError",
     "SolverError",
     "SolverTemplate",
     "bezout_bound",
     "bezoutian",
     "bezoutian_eigenvalues",
+    "certify",
     "compile_solver",
     "eigen_roots",
     "eliminate",
+    "gbsolve",
     "groebner",
+    "groebner_quotient",
+    "groebner_roots",
     "has_roots_at_infinity",
+    "hilbert_dimension",
     "ideal_member",
     "inverse_power",
     "is_groebner",
@@ -82,6 +93,7 @@ __all__ = [
     "multiples_matrix",
     "multiplication_matrix",
     "modular",
+    "modular_dimension",
     "multiplier_sets",
     "newton_polish",
     "normal_form",

@@ -47,6 +47,16 @@ class IllPosedError(SolverError):
     """The numerical method could not decide (no clear rank gap, roots not recovered to tolerance)."""
 
 
+class SolverBudgetError(SolverError):
+    """A route reached its cap (degree, matrix size or time) before deciding: nothing is claimed about the
+    system; another route (``method="groebner"``, a larger budget) may decide it."""
+
+
+class InputError(SolverError):
+    """An equation is not a polynomial with finite numeric coefficients in the unknowns; the message names
+    it (index and expression)."""
+
+
 # ---------------------------------------------------------------------------------------------------------
 # Evaluation of a system (values, Jacobian, backward error) for float and mpmath roots.
 
@@ -398,9 +408,9 @@ def nullspace_quotient(polys, gens, *, max_degree=None, max_size=4000, tol=1e-9,
 
     Raises
     ------
-    PositiveDimensionalError
-        When no gap appears up to `max_degree` (or the matrix would exceed `max_size` columns) while the
-        null space keeps growing with the degree.
+    SolverBudgetError
+        When no gap appears up to `max_degree` (or the matrix would exceed `max_size` columns): the route
+        says so and claims nothing about the dimension.
     InconsistentSystemError
         When the monomial 1 is in the column space (1 ∈ I) at some degree.
     """
@@ -430,9 +440,12 @@ def nullspace_quotient(polys, gens, *, max_degree=None, max_size=4000, tol=1e-9,
                 return _shift_quotient(null, rows, np.array([sum(m) for m in rows]), k, profile[k], n, d)
         last_profile = profile
         d += 1
-    raise PositiveDimensionalError(
-        "the null space of the Macaulay matrix keeps growing with the degree and no rank gap appears "
-        f"up to degree {d - 1} (rank profile {last_profile}): the solution set is positive-dimensional"
+    # no claim about the system: a zero-dimensional one may need a higher degree (katsura-7, noon-5 at
+    # degree 7), a positive-dimensional one never shows a gap; the Gröbner route decides
+    raise SolverBudgetError(
+        "the null space of the Macaulay matrix kept growing with the degree and no rank gap appeared "
+        f"up to degree {d - 1} (rank profile {last_profile}, cap max_degree={max_degree}, "
+        f"max_size={max_size}): undecided; method='groebner' decides the dimension exactly"
     )
 
 
@@ -623,6 +636,13 @@ class Solutions:
         Size of the last Newton step of each root (inf when not polished or a basin jump).
     tol : float or None
         The backward-error threshold of :attr:`certified`.
+    radius : numpy.ndarray (k,) or None
+        Half-width r of the box ζ ± r (real and imaginary part of every coordinate) that the Krawczyk
+        test (:mod:`.certify`) proved to hold exactly one root, disjoint from the other boxes; inf where
+        it did not. After :meth:`real_roots` the boxes are real intervals (:attr:`boxes`).
+    info : dict
+        How the result was obtained (``fallback``: why ``auto`` left the matrix routes; ``msolve``: the
+        external run; ``real``: the real-root isolation).
     """
 
     roots: np.ndarray
@@ -638,6 +658,8 @@ class Solutions:
     quotient: object = field(default=None, repr=False)
     steps: np.ndarray = field(default=None, repr=False)
     tol: float = None
+    radius: np.ndarray = field(default=None, repr=False)
+    info: dict = field(default_factory=dict, repr=False)
 
     def __len__(self):
         return len(self.roots)
@@ -668,6 +690,8 @@ class Solutions:
                 why.append(
                     f"{near} uncertified roots within 1e-2 of each other: a multiple root or a cluster?"
                 )
+            if self.radius is not None and self.multiplicity[i] == 1 and not np.isfinite(self.radius[i]):
+                why.append("the Krawczyk test proved no box holding exactly this root")
             if not self.certified[i] and not why:
                 why.append("not certified")
             out.append("; ".join(why))
@@ -681,6 +705,58 @@ class Solutions:
             return 0
         dist = np.abs(self.roots - self.roots[i]).max(axis=1)
         return int(np.sum(~self.certified & (dist <= 1e-2 * (1 + np.abs(self.roots[i]).max()))))
+
+    @property
+    def boxes(self):
+        """(k, n, 2) lower and upper ends of the real parts' intervals ζ ± r (nan where not proven)."""
+        r = np.where(np.isfinite(self.radius), self.radius, np.nan)[:, None]
+        return np.stack([self.roots.real - r, self.roots.real + r], axis=-1)
+
+    def real_roots(self):
+        """The real roots only, each in a box proven to hold exactly one root, which is real.
+
+        A root whose imaginary parts are within 1e-6 (1 + |ζ|) of 0 is tested by the Krawczyk test
+        centred on its real part (:func:`.certify.krawczyk` with ``real=True``: the unique root of a box
+        symmetric under conjugation is real). A root is left out only when its certified complex box
+        misses the real axis (proven non-real); undecided roots stay, uncertified, with the reason.
+        ``info["real"]["complete"]`` is True when every root kept is proven real (with the count of all
+        roots equal to :attr:`dimension`, the list is then every real root).
+        """
+        from . import certify
+
+        t = self.info["terms"]
+        rad = self.radius if self.radius is not None else np.full(len(self), np.inf)
+        scale = 1 + np.abs(self.roots).max(axis=1) if len(self) else np.zeros(0)
+        near = np.all(np.abs(self.roots.imag) <= 1e-6 * scale[:, None], axis=1)
+        nonreal = np.isfinite(rad) & np.any(np.abs(self.roots.imag) > rad[:, None], axis=1)
+        keep = np.flatnonzero(~nonreal)
+        roots = self.roots[keep].copy()
+        proven, radius = certify.krawczyk(t, roots.real, real=True)
+        proven &= near[keep] & (self.multiplicity[keep] == 1)
+        radius[~proven] = np.inf
+        proven &= certify.disjoint(roots.real.astype(complex), np.where(proven, radius, 0.0))
+        radius[~proven] = np.inf
+        roots[proven] = roots[proven].real
+        certified = proven & (self.residuals[keep] <= self.tol)
+        info = dict(self.info)
+        info["real"] = {"complete": bool(proven.all()), "left_out": int(len(self) - len(keep))}
+        return Solutions(
+            roots,
+            self.residuals[keep],
+            self.condition[keep],
+            self.multiplicity[keep],
+            certified,
+            self.gens,
+            self.dimension,
+            self.bezout,
+            self.method,
+            None if self.roots_mp is None else self.roots_mp[keep],
+            self.quotient,
+            None if self.steps is None else self.steps[keep],
+            self.tol,
+            radius,
+            info,
+        )
 
     def real(self, tol=1e-8):
         """Mask of the real roots (all imaginary parts ≤ tol·(1 + |ζ|))."""
@@ -737,16 +813,76 @@ def _back_substitute(roots, reduced, subs, gens):
     return np.stack([values[g] for g in gens], axis=1) if len(roots) else np.zeros((0, len(gens)), complex)
 
 
+_NOT_FINITE = (sp.nan, sp.oo, -sp.oo, sp.zoo)
+
+
+def _finite_number(c):
+    try:
+        v = complex(c)
+    except (TypeError, ValueError):
+        return False
+    return bool(np.isfinite(v.real) and np.isfinite(v.imag))
+
+
+def _check_equation(i, f, gens):
+    """InputError naming equation `i` unless it is a polynomial in `gens` with finite numeric coefficients."""
+    if isinstance(f, str):
+        raise InputError(f"equation {i} is text ({f!r}): text is not parsed; give a sympy expression")
+    if isinstance(f, dict):
+        for m, c in f.items():
+            if len(tuple(m)) != len(gens) or min(tuple(m), default=0) < 0:
+                raise InputError(f"equation {i}: exponent {m} does not fit the {len(gens)} unknowns")
+            if not _finite_number(c):
+                raise InputError(
+                    f"equation {i}: coefficient {c!r} of the monomial {m} is not a finite number"
+                )
+        return
+    expr = f.as_expr() if isinstance(f, sp.Poly) else f
+    if isinstance(expr, (int, float, complex, np.number, mpmath.mpf, mpmath.mpc)):
+        if not _finite_number(expr):
+            raise InputError(f"equation {i} is the non-finite number {expr!r}")
+        return
+    if not isinstance(expr, sp.Basic):
+        raise InputError(f"equation {i} ({expr!r}) is not a sympy expression, Poly, number or term dict")
+    bad = [a for a in expr.atoms(sp.Number) if a in _NOT_FINITE or (a.is_Float and not _finite_number(a))]
+    if bad or any(expr.has(v) for v in _NOT_FINITE):
+        raise InputError(
+            f"equation {i} ({expr}) has a non-finite coefficient ({bad[0] if bad else 'nan/oo'})"
+        )
+    unknown = expr.free_symbols - set(gens)
+    if unknown:
+        names = ", ".join(sorted(map(str, unknown)))
+        raise InputError(
+            f"equation {i} ({expr}) contains {names}, which are not unknowns ({', '.join(map(str, gens))}); "
+            "substitute numbers for parameters first"
+        )
+    if not expr.is_polynomial(*gens):
+        raise InputError(f"equation {i} ({expr}) is not a polynomial in {', '.join(map(str, gens))}")
+
+
 def _check_input(polys, gens):
-    gens = _core.as_gens(gens)
-    t = _core.terms(polys, gens)
+    """Validated term dicts of the nonzero equations (InputError names a bad one); a nonzero constant
+    equation is an exact InconsistentSystemError. No claim about the dimension is made here."""
+    try:
+        gens = _core.as_gens(gens)
+    except TypeError as exc:
+        raise InputError(f"gens: {exc}") from None
+    if isinstance(polys, (str, sp.Basic, dict)):
+        raise InputError("polys must be a sequence of equations (a list of sympy expressions)")
+    polys = list(polys)
+    for i, f in enumerate(polys):
+        _check_equation(i, f, gens)
+    try:
+        t = _core.terms(polys, gens)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"the equations could not be read as polynomials in {gens}: {exc}") from None
+    for i, p in enumerate(t):
+        if p and _core.degree(p) == 0:
+            raise InconsistentSystemError(f"equation {i} is the nonzero constant {polys[i]}: no root")
     t = [p for p in t if p]
-    if any(_core.degree(p) == 0 for p in t):
-        raise InconsistentSystemError("a nonzero constant equation has no root")
-    if len(t) < len(gens):
+    if not t:
         raise PositiveDimensionalError(
-            f"{len(t)} nonzero equations in {len(gens)} unknowns: the solution set has dimension ≥ "
-            f"{len(gens) - len(t)} (or is empty)"
+            f"every equation is zero: the solution set is all of C^{len(gens)} (dimension {len(gens)})"
         )
     return gens, t
 
@@ -774,16 +910,39 @@ def quotient(polys, gens, method="auto"):
     return nullspace_quotient(t, gens)
 
 
-def solve_system(polys, gens, method="auto", *, rng=None, polish=True, dps=None, tol=1e-10, linear_form=None):
+METHODS = ("auto", "macaulay", "nullspace", "groebner", "msolve")
+#: `auto` takes the thesis's Macaulay route when the square Macaulay matrix has at most this many rows
+#: (measured with benchmarks/polys.py: at katsura-5's 462 the two routes are even; beyond, the Gröbner
+#: route wins: katsura-6 1716 rows, Macaulay 1.9 s against 0.3 s)
+AUTO_MACAULAY_SIZE = 500
+
+
+def solve_system(
+    polys,
+    gens,
+    method="auto",
+    *,
+    rng=None,
+    polish=True,
+    dps=None,
+    tol=1e-10,
+    linear_form=None,
+    real=False,
+    budget=None,
+):
     """All roots of a zero-dimensional polynomial system (Bondyfalat 2000, Algs. 1 and 2).
 
     Parameters
     ----------
     polys : sequence of sympy expressions (rational, float or mpmath coefficients), Polys or term dicts
     gens : sequence of sympy Symbols
-    method : {"auto", "macaulay", "nullspace"}
-        ``auto`` tries the Schur complement of the Macaulay matrix (square systems) and verifies it; on a
-        singular D or an unverified root it falls back to the null-space route.
+    method : {"auto", "macaulay", "nullspace", "groebner", "msolve"}
+        ``macaulay`` is the thesis's route (Schur complement of the Macaulay matrix, Prop. 3);
+        ``nullspace`` the null space of a matrix of multiples (§1.4); ``groebner`` the multiplication
+        matrices from a reduced Gröbner basis over ℚ (:mod:`.gbsolve`), which also decides the dimension
+        exactly; ``msolve`` the external msolve program (:mod:`.msolve`, optional). ``auto`` takes the
+        Macaulay route for small square systems (:data:`AUTO_MACAULAY_SIZE`) and verifies it, falling back
+        to the null-space and then the Gröbner route; larger systems go to the Gröbner route directly.
     rng : seed or numpy Generator
         For the random linear form f_0 (the eigenproblem of M_{f0}ᵀ).
     polish : bool
@@ -793,6 +952,12 @@ def solve_system(polys, gens, method="auto", *, rng=None, polish=True, dps=None,
     linear_form : sequence of n + 1 numbers, optional
         Coefficients (u_0, u_1..u_n) of f_0 instead of a random one; when its values collide at two
         different roots, a random form is used instead.
+    real : bool
+        Only the real roots, each in a box proven (Krawczyk test centred on the real axis) to hold exactly
+        one root, which is real (:attr:`Solutions.boxes`); roots that are neither proven real nor proven
+        non-real are kept, uncertified, with the reason.
+    budget : float, optional
+        CPU seconds for the Gröbner basis; SolverBudgetError when it runs out.
 
     Returns
     -------
@@ -800,7 +965,14 @@ def solve_system(polys, gens, method="auto", *, rng=None, polish=True, dps=None,
 
     Raises
     ------
-    PositiveDimensionalError, InconsistentSystemError, IllPosedError
+    InputError
+        An equation is not a polynomial with finite coefficients in `gens` (the message names it).
+    PositiveDimensionalError, InconsistentSystemError
+        Only when proven: a reduced Gröbner basis over ℚ of Hilbert dimension > 0 (named in the message),
+        or {1}.
+    SolverBudgetError
+        A route reached its cap without deciding (nothing is claimed about the system).
+    IllPosedError
 
     Examples
     --------
@@ -813,8 +985,29 @@ def solve_system(polys, gens, method="auto", *, rng=None, polish=True, dps=None,
     >>> order = np.argsort(sol.roots[:, 0].real)
     >>> sol.roots[order].real.round(6).tolist(), sol.multiplicity[order].tolist(), sol.dimension
     ([[-0.333333, 0.833333], [0.333333, 1.166667]], [2, 2], 4)
+
+    Roots six orders of magnitude apart, by the Gröbner route, each proven by the Krawczyk test:
+
+    >>> sol = solve_system([x**2 - 10**12, y**2 - sp.Rational(1, 10**6) * x], [x, y], method="groebner")
+    >>> len(sol), bool(sol.certified.all()), sorted(np.round(sol.roots[:, 1] ** 2, 6).real.tolist())
+    (4, True, [-1.0, -1.0, 1.0, 1.0])
     """
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}, got {method!r}")
     gens, t = _check_input(polys, gens)
+    if method == "msolve":
+        from . import msolve
+
+        out = msolve.solve(t, gens, polish=polish, tol=tol)
+    else:
+        out = _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget)
+    return out.real_roots() if real else out
+
+
+def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget):
+    from . import gbsolve
+    from .quotient import SingularBlockError
+
     exprs = [sum(_core_expr(p, gens)) for p in t]
     reduced, rgens, subs = _eliminate_linear(exprs, gens)
     if not rgens:
@@ -825,13 +1018,69 @@ def solve_system(polys, gens, method="auto", *, rng=None, polish=True, dps=None,
     balanced, sigma = balance(reduced, rgens)
     if linear_form is not None and not subs:
         linear_form = np.asarray(linear_form, dtype=complex) * np.concatenate([[1.0], sigma])
-    q = quotient(balanced, rgens, method=method)
     args = (t, gens, rgens, subs, rng, polish, dps, tol, linear_form, sigma)
-    out = _solve_from_quotient(q, *args)
-    if method == "auto" and q.method == "macaulay" and not _verified(out, tol):
-        q = nullspace_quotient(balanced, rgens)
+    exact = _is_exact(balanced, rgens)
+
+    def by_groebner(why=None):
+        if not exact:
+            raise SolverError(
+                "the Gröbner route needs real rational (or float) coefficients; this system has complex "
+                "ones" + (f" ({why})" if why else "")
+            )
+        q = gbsolve.groebner_quotient(balanced, rgens, gbsolve.Budget(budget))
         out = _solve_from_quotient(q, *args)
+        if why:
+            out.info["fallback"] = why
+        return out
+
+    if method == "groebner":
+        return by_groebner()
+    if len(reduced) < len(rgens):  # under-determined: empty or of dimension ≥ n − m; the basis decides
+        if exact:
+            return by_groebner()
+        raise SolverError(
+            f"{len(reduced)} equations in {len(rgens)} unknowns with complex coefficients: the solution set "
+            "is empty or of positive dimension, and only the Gröbner route (rational coefficients) decides"
+        )
+    if method == "auto" and exact and _macaulay_size(balanced, rgens) > AUTO_MACAULAY_SIZE:
+        return by_groebner()
+    try:
+        q = quotient(balanced, rgens, method=method)
+        out = _solve_from_quotient(q, *args)
+        if method == "auto" and q.method == "macaulay" and not _verified(out, tol):
+            q = nullspace_quotient(balanced, rgens)
+            out = _solve_from_quotient(q, *args)
+    except (SolverBudgetError, IllPosedError, InconsistentSystemError, SingularBlockError) as exc:
+        # the matrix routes decide ranks numerically (or mod one prime): only an exact basis may claim
+        if method == "auto" and exact:
+            return by_groebner(f"{type(exc).__name__}: {exc}")
+        raise
+    if method == "auto" and exact and not out.certified.all():
+        # unverified or multiple roots: the Gröbner route has exact multiplicities (x² − 10¹², y² − 10⁻⁶x
+        # came back from the Macaulay route as two "double" roots with y = 0)
+        return by_groebner("the matrix route left roots uncertified")
     return out
+
+
+def _is_exact(polys, gens):
+    from . import gbsolve
+
+    try:
+        for p in _core.terms(polys, gens):
+            for c in p.values():
+                gbsolve.exact_coefficient(c)
+    except gbsolve.NotExact:
+        return False
+    return True
+
+
+def _macaulay_size(polys, gens):
+    """Rows of the square Macaulay matrix: monomials of degree ≤ ν = Σ (d_i − 1) + 1 in n unknowns."""
+    from math import comb
+
+    n = len(gens)
+    nu = sum(_core.degree(p) - 1 for p in _core.terms(polys, gens)) + 1
+    return comb(nu + n, n)
 
 
 def balance(polys, gens):
@@ -895,6 +1144,11 @@ def _core_expr(t, gens):
 
 def _solve_from_quotient(q, t, gens, rgens, subs, rng, polish, dps, tol, linear_form, sigma):
     rng = np.random.default_rng(rng)
+    bezout = prod(_core.degree(p) for p in t) if len(t) == len(gens) else 0
+    if q.method == "groebner":
+        raw, mult = groebner_roots(q, rng)
+        roots = _back_substitute(raw * sigma, rgens, subs, gens)
+        return _finish(roots, mult, t, gens, q.dimension, polish, dps, tol, q.method, q, bezout, exact=True)
     coeffs = None if linear_form is None else np.asarray(linear_form, dtype=complex)
     if coeffs is not None and len(subs):
         coeffs = None  # the given form is in the original variables; after elimination use a random one
@@ -903,8 +1157,45 @@ def _solve_from_quotient(q, t, gens, rgens, subs, rng, polish, dps, tol, linear_
         raw, vals, _ = q.roots(rng)  # random linear form when eigenvalues collide (spec §2.1 [R])
     roots = _back_substitute(raw * sigma, rgens, subs, gens)  # the quotient's unknowns are x / σ
     mult = np.ones(len(roots), dtype=int)
-    bezout = prod(_core.degree(p) for p in t) if len(t) == len(gens) else 0
     return _finish(roots, mult, t, gens, q.dimension, polish, dps, tol, q.method, q, bezout)
+
+
+def groebner_roots(q, rng=None):
+    """Distinct roots and their exact multiplicities from a Gröbner quotient (``q.method == "groebner"``).
+
+    t = Σ c_i x_i comes from :func:`~symnum.polys.gbsolve.multiplicity_structure`. When χ_t is squarefree
+    every root is simple: the eigenvectors of M_tᵀ give them (Rayleigh quotients, as
+    :meth:`Quotient.roots`). Otherwise the eigenvalues are grouped around the certified roots τ of each
+    squarefree factor p_m (m eigenvalues each), and an orthonormal basis Q of the invariant subspace of
+    M_tᵀ for each group (a reordered Schur form) gives ζ_i = tr(Qᴴ M_{x_i}ᵀ Q) / m: the trace of a
+    cluster is well-conditioned where its eigenvalues (spread by ≈ ε^{1/m}) and eigenvectors are not.
+    """
+    from . import gbsolve
+
+    c, factors = gbsolve.multiplicity_structure(q.info["exact"], rng)
+    coeffs = np.concatenate([[0.0], np.array(c, dtype=float)])
+    if factors is None:
+        raw, _, _ = q.roots(rng, coeffs)
+        return raw, np.ones(len(raw), dtype=int)
+    mt = q.operator(coeffs).T
+    vals = np.linalg.eigvals(mt)
+    free = np.ones(len(vals), dtype=bool)
+    roots, mult = [], []
+    centres = [(complex(r.mid()), m) for f, m in factors for r, _ in f.complex_roots()]
+    for tau, m in sorted(centres, key=lambda cm: -cm[1]):
+        dist = np.abs(vals - tau)
+        order = np.argsort(np.where(free, dist, np.inf))
+        pick = order[:m]
+        free[pick] = False
+        others = np.delete(dist, pick)
+        # between the group and the next eigenvalue (the Schur reordering recomputes the eigenvalues)
+        near, far = dist[pick].max(), others.min() if len(others) else np.inf
+        radius = np.sqrt(near * far) if np.isfinite(far) and far > near else 2 * near + 1e-300
+        tf, z, sdim = sla.schur(mt, output="complex", sort=lambda v, tau=tau, r=radius: abs(v - tau) <= r)
+        basis = z[:, : max(sdim, 1)]
+        roots.append([np.trace(basis.conj().T @ mm.T @ basis) / basis.shape[1] for mm in q.mult])
+        mult.append(m)
+    return np.array(roots, dtype=complex), np.array(mult, dtype=int)
 
 
 def _collide(vals, roots):
@@ -913,7 +1204,15 @@ def _collide(vals, roots):
     return bool(np.any(close & ~np.eye(len(vals), dtype=bool)))
 
 
-def _finish(roots, mult, t, gens, dimension, polish, dps, tol, method, q, bezout):
+def _finish(roots, mult, t, gens, dimension, polish, dps, tol, method, q, bezout, exact=False):
+    """Polish, cluster (unless the multiplicities are `exact`), measure and certify the roots.
+
+    A root is certified when it is simple, its residual is ≤ `tol`, Newton converged, its condition is
+    below :data:`MAX_CONDITION` and the Krawczyk test (:mod:`.certify`) proves a box around it holding
+    exactly one root, disjoint from the other roots' boxes.
+    """
+    from . import certify
+
     ev = PolyEval(t, len(gens))
     raw = roots.copy()
     roots_mp = None
@@ -921,7 +1220,10 @@ def _finish(roots, mult, t, gens, dimension, polish, dps, tol, method, q, bezout
         roots, step = newton_polish(ev, roots)
     else:
         step = np.full(len(roots), np.inf)
-    roots, mult, raw, step = _cluster(roots, mult, raw, step, ev)
+    if exact:
+        roots, step = _undo_jumps(roots, raw, step)
+    else:
+        roots, mult, raw, step = _cluster(roots, mult, raw, step, ev)
     if polish and dps is not None:
         roots_mp, step_mp = newton_polish(ev, roots, dps=dps)
         roots = np.array([[complex(v) for v in r] for r in roots_mp], dtype=complex)
@@ -935,12 +1237,18 @@ def _finish(roots, mult, t, gens, dimension, polish, dps, tol, method, q, bezout
         raise IllPosedError(
             f"{int(mult.sum())} roots with multiplicity, but the quotient has dimension {dimension}"
         )
-    return Solutions(
+    radius = np.full(len(roots), np.inf)
+    if certified.any() and _core.kind_of(t) != "symbolic":
+        proven, radius[certified] = certify.krawczyk(t, roots[certified])
+        radius[np.flatnonzero(certified)[~proven]] = np.inf
+    proven = np.isfinite(radius) & certify.disjoint(roots, np.where(np.isfinite(radius), radius, 0.0))
+    radius[~proven] = np.inf
+    out = Solutions(
         roots,
         residuals,
         cond,
         mult,
-        certified,
+        certified & proven,
         tuple(gens),
         dimension,
         bezout,
@@ -950,6 +1258,22 @@ def _finish(roots, mult, t, gens, dimension, polish, dps, tol, method, q, bezout
         step,
         tol,
     )
+    out.radius = radius
+    out.info["terms"] = t
+    return out
+
+
+def _undo_jumps(roots, raw, step):
+    """Roots that Newton sent to the same point as another one (a basin jump): back to their raw values."""
+    k = len(roots)
+    if k < 2:
+        return roots, step
+    scale = 1 + np.abs(roots).max(axis=1)
+    dist = np.abs(roots[:, None] - roots[None, :]).max(axis=2) + np.diag(np.full(k, np.inf))
+    jumped = np.any(dist <= 1e-8 * np.maximum(scale[:, None], scale[None, :]), axis=1)
+    roots, step = roots.copy(), step.copy()
+    roots[jumped], step[jumped] = raw[jumped], np.inf
+    return roots, step
 
 
 def _cluster(roots, mult, raw, step, ev):

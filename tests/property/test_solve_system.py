@@ -202,7 +202,9 @@ def test_numerically_singular_d_is_not_taken_for_a_quotient():
         + r(28364719892520747, 2 * 10**10),
     ]
     sol = solve_system(f, [X, Y], rng=0)
-    assert sol.dimension == 3 and sol.method == "nullspace"
+    # not the Macaulay route; its ill-conditioned root left uncertified sends `auto` on to the Gröbner route
+    assert sol.dimension == 3 and sol.method == "groebner" and "uncertified" in sol.info["fallback"]
+    assert solve_system(f, [X, Y], rng=0, method="nullspace").dimension == 3
     true = np.array([[1.58395521, -3.6294534], [0.47382067, 1.66166349], [0.33617232, 2.32189373]])
     for z in true:  # the first is ill-conditioned (condition ~1e11): found to 1e-5, and not certified
         assert np.abs(sol.roots - z).max(axis=1).min() <= 1e-4

@@ -1,0 +1,374 @@
+"""The Gröbner route to the roots: exact dimension, normal set, multiplication matrices (Bondyfalat 2000,
+§1.1).
+
+The thesis's chapter 1 builds the multiplication operators M_{x_i} of A = K[x]/I from resultant matrices;
+here they come from a reduced Gröbner basis G of I (grevlex) on the exact engine (:mod:`.groebner`):
+
+* the leading monomials of G decide everything exactly: G = {1} ⇔ no root (weak Nullstellensatz);
+  the Hilbert dimension of I is the largest number of variables no leading monomial is a product of
+  (:func:`hilbert_dimension`); I is zero-dimensional ⇔ every variable has a pure power among them, and
+  then the normal set B (monomials no leading monomial divides) is a basis of A, |B| = number of roots
+  counted with multiplicity;
+* column j of M_{x_i} holds the coordinates of the normal form NF_G(x_i b_j) in B, exactly over ℚ, then in
+  floats: a :class:`~symnum.polys.solve.Quotient` with ``method="groebner"``, solved by the eigenvectors of
+  M_fᵀ as for the other routes;
+* multiplicities are exact too: the characteristic polynomial χ_t of M_t for a random integer form
+  t = Σ c_i x_i is computed modulo a prime; when it is squarefree every root is simple (and t separates
+  them); otherwise χ_t over ℚ, its squarefree decomposition Π p_m^m and the certified roots of each p_m
+  (FLINT's ``complex_roots``) say which eigenvalues form an m-fold root (:func:`multiplicity_structure`).
+
+Over 𝔽ₚ the same basis costs less (no coefficient growth): :func:`modular_dimension` gives the dimension
+from several random 62-bit primes. A prime p is *unlucky* only if it divides one of finitely many nonzero
+integers fixed by the input (the leading coefficients of the ℚ-basis and the denominators of its
+cofactors, Arnold 2003); for a good prime LT(I mod p) = LT(I). Primes are drawn uniformly from the
+≈ 2.1·10¹⁶ primes in [2⁶¹, 2⁶²); if at most U of them are unlucky, k primes agreeing are all unlucky with
+probability ≤ (U / 2.1·10¹⁶)^k. That bound is printed with every modular claim.
+"""
+
+import itertools
+import random
+import time
+from fractions import Fraction
+
+import flint
+import mpmath
+import numpy as np
+import sympy as sp
+
+from . import _core
+from .groebner import groebner, normal_form
+from .ring import PolyRing
+
+PRIMES_IN_RANGE = 2.1e16  # ≈ π(2⁶²) − π(2⁶¹)
+
+
+class Budget:
+    """A time budget (CPU seconds of this process) checked in the Gröbner loop; raises SolverBudgetError.
+
+    Examples
+    --------
+    >>> Budget(None).check()
+    >>> Budget(0.0).expired
+    True
+    """
+
+    def __init__(self, seconds=None):
+        self.seconds = seconds
+        self.start = time.process_time()
+
+    @property
+    def expired(self):
+        return self.seconds is not None and time.process_time() - self.start >= self.seconds
+
+    def check(self):
+        if self.expired:
+            from .solve import SolverBudgetError
+
+            raise SolverBudgetError(f"the Gröbner basis did not finish within the budget of {self.seconds} s")
+
+
+class NotExact(ValueError):
+    """A coefficient is not real-rational (complex or symbolic): the exact route does not apply."""
+
+
+def exact_coefficient(c):
+    """A coefficient of a term dict as an exact Fraction (floats and mpmath numbers by their binary value).
+
+    Examples
+    --------
+    >>> exact_coefficient(0.5), exact_coefficient(sp.Rational(-2, 3))
+    (Fraction(1, 2), Fraction(-2, 3))
+    """
+    if isinstance(c, sp.Rational):
+        return Fraction(int(c.p), int(c.q))
+    if isinstance(c, (int, np.integer)):
+        return Fraction(int(c))
+    if isinstance(c, sp.Float):
+        c = mpmath.mpf(c._mpf_)
+    if isinstance(c, mpmath.mpf):
+        man, exp = c.man_exp
+        return Fraction(int(man)) * Fraction(2) ** int(exp)
+    if isinstance(c, (float, np.floating)):
+        return Fraction(float(c))
+    if isinstance(c, (complex, np.complexfloating, mpmath.mpc)) and complex(c).imag == 0:
+        return exact_coefficient(float(complex(c).real))
+    raise NotExact(f"coefficient {c} is not a real rational number")
+
+
+def exact_ring(t, n, domain="QQ"):
+    """The term dicts as elements of a grevlex :class:`PolyRing` over ℚ (or 𝔽ₚ); raises NotExact."""
+    ring = PolyRing([f"_x{i}" for i in range(n)], domain, "grevlex")
+    return ring, [ring.from_dict({m: exact_coefficient(c) for m, c in p.items()}) for p in t]
+
+
+def leading_monomials(basis):
+    """Exponents of the leading monomials of a Gröbner basis (elements of one PolyRing)."""
+    return [tuple(g.raw.monomial(0)) for g in basis if not g.is_zero()]
+
+
+def hilbert_dimension(leads, n):
+    """Krull dimension of K[x]/I from the leading monomials of a Gröbner basis of I.
+
+    The largest |S| such that no leading monomial involves only variables of S (then the monomials in S
+    are all standard, and no larger such set exists: Cox–Little–O'Shea, ch. 9 §3); −1 for the unit ideal.
+
+    Examples
+    --------
+    >>> hilbert_dimension([(2, 0), (0, 3)], 2), hilbert_dimension([(1, 1)], 2), hilbert_dimension([(0, 0)], 2)
+    (0, 1, -1)
+    """
+    if any(sum(m) == 0 for m in leads):
+        return -1
+    supports = [frozenset(i for i, e in enumerate(m) if e) for m in leads]
+    for size in range(n, -1, -1):
+        for s in itertools.combinations(range(n), size):
+            s = frozenset(s)
+            if not any(sup <= s for sup in supports):
+                return size
+    return 0
+
+
+def normal_set(leads, n):
+    """The standard monomials (not divisible by a leading monomial), in increasing grevlex; finite leads only.
+
+    Examples
+    --------
+    >>> normal_set([(2, 0), (0, 2)], 2)
+    [(0, 0), (0, 1), (1, 0), (1, 1)]
+    """
+    leads = np.array(leads, dtype=np.int64).reshape(-1, n)
+    seen, frontier = {tuple([0] * n)}, [tuple([0] * n)]
+    while frontier:
+        nxt = []
+        for m in frontier:
+            for i in range(n):
+                e = list(m)
+                e[i] += 1
+                e = tuple(e)
+                if e not in seen and not np.any(np.all(leads <= np.array(e), axis=1)):
+                    seen.add(e)
+                    nxt.append(e)
+        frontier = nxt
+    return sorted(seen, key=lambda m: (sum(m), tuple(-k for k in reversed(m))))
+
+
+def random_prime(rng):
+    """A random prime in [2⁶¹, 2⁶²) (nmod_mpoly works with word-size moduli)."""
+    while True:
+        p = rng.getrandbits(61) | (1 << 61) | 1
+        if flint.fmpz(p).is_prime():
+            return p
+
+
+def modular_dimension(t, n, primes=2, seed=None, budget=None):
+    """Hilbert dimension and degree of the ideal from Gröbner bases over `primes` random 𝔽ₚ.
+
+    Returns
+    -------
+    dict
+        ``dimension`` (−1: no root), ``degree`` (|normal set| when zero-dimensional, else None),
+        ``primes`` used, ``agree`` (all primes gave the same leading monomials) and ``bound``, the text of
+        the probability statement of the module docstring.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> info = modular_dimension(_core.terms([x * y - 1, x**2 - y], [x, y]), 2)
+    >>> info["dimension"], info["degree"], info["agree"]
+    (0, 3, True)
+    """
+    rng = random.Random(seed)
+    seen = []
+    for _ in range(primes):
+        p = random_prime(rng)
+        try:
+            ring, polys = exact_ring(t, n, f"GF({p})")
+        except ZeroDivisionError:  # a denominator divisible by p: that prime is bad, draw another
+            continue
+        basis = groebner(polys, deadline=budget)
+        seen.append((p, sorted(leading_monomials(basis))))
+    if not seen:
+        raise NotExact("every prime drawn divides a denominator")
+    leads = seen[0][1]
+    dim = hilbert_dimension(leads, n)
+    agree = all(s[1] == leads for s in seen)
+    k = len(seen)
+    return {
+        "dimension": dim,
+        "degree": len(normal_set(leads, n)) if dim == 0 else None,
+        "primes": [s[0] for s in seen],
+        "agree": agree,
+        "bound": (
+            f"decided over {k} random primes in [2^61, 2^62): wrong only if all are unlucky, probability "
+            f"≤ (U / 2.1e16)^{k} where U is the number of unlucky primes (the prime divisors of finitely "
+            "many nonzero integers fixed by the input)"
+        ),
+    }
+
+
+def exact_basis(t, n, budget=None):
+    """The reduced grevlex Gröbner basis over ℚ of the term dicts, and its leading monomials."""
+    ring, polys = exact_ring(t, n)
+    basis = groebner(polys, deadline=budget)
+    return ring, basis, leading_monomials(basis)
+
+
+def decide(t, n, budget=None, what="the system", names=None):
+    """Raise the exact error when the ideal is (1) or not zero-dimensional; return (ring, basis, leads).
+
+    The claims rest on the reduced Gröbner basis over ℚ (exact). Raises InconsistentSystemError,
+    PositiveDimensionalError (naming the dimension), SolverBudgetError when the budget ran out.
+    """
+    from .solve import InconsistentSystemError, PositiveDimensionalError
+
+    ring, basis, leads = exact_basis(t, n, budget)
+    dim = hilbert_dimension(leads, n)
+    if dim < 0:
+        raise InconsistentSystemError(
+            f"{what} has no root: its reduced Gröbner basis over ℚ is {{1}} (1 lies in the ideal)"
+        )
+    if dim > 0:
+        raise PositiveDimensionalError(
+            f"{what} has infinitely many roots: its solution set is positive-dimensional, of dimension "
+            f"{dim} (the Hilbert dimension "
+            f"of the reduced Gröbner basis over ℚ, leading monomials {_format_leads(leads, names or n)})"
+        )
+    return ring, basis, leads
+
+
+def _format_leads(leads, names, limit=6):
+    names = [f"x{i}" for i in range(names)] if isinstance(names, int) else [str(v) for v in names]
+    out = ["*".join(f"{v}^{e}" if e > 1 else v for v, e in zip(names, m, strict=True) if e) for m in leads]
+    return ", ".join(out[:limit]) + (", …" if len(out) > limit else "")
+
+
+def _coords(nf, index, delta):
+    col = [Fraction(0)] * delta
+    for m, c in nf.raw.to_dict().items():
+        col[index[tuple(m)]] = Fraction(int(c.p), int(c.q))
+    return col
+
+
+def multiplication_matrices(ring, basis, leads, budget=None):
+    """Exact M_{x_1}..M_{x_n} (lists of Fraction columns) on the normal set of a zero-dimensional basis.
+
+    Column j of M_{x_i} = coordinates of NF(x_i b_j) in B; a product x_i b_j that is itself in B is a unit
+    column; the others are reduced by :func:`~symnum.polys.groebner.normal_form` (FLINT's division).
+    """
+    n = ring.nvars
+    normal = normal_set(leads, n)
+    index = {m: k for k, m in enumerate(normal)}
+    delta = len(normal)
+    gens = ring.gens
+    mats = []
+    for i in range(n):
+        cols = []
+        for b in normal:
+            e = list(b)
+            e[i] += 1
+            e = tuple(e)
+            if e in index:
+                col = [Fraction(0)] * delta
+                col[index[e]] = Fraction(1)
+            else:
+                if budget is not None:
+                    budget.check()
+                mono = ring.from_dict({b: 1}) * gens[i]
+                col = _coords(normal_form(mono, basis), index, delta)
+            cols.append(col)
+        mats.append(cols)
+    return normal, mats
+
+
+def _float_matrix(cols):
+    return np.array([[float(c) for c in col] for col in cols]).T
+
+
+def groebner_quotient(t, gens, budget=None):
+    """The :class:`~symnum.polys.solve.Quotient` of a zero-dimensional system by the Gröbner route.
+
+    Raises
+    ------
+    InconsistentSystemError, PositiveDimensionalError
+        Decided by the reduced Gröbner basis over ℚ (:func:`decide`).
+    NotExact
+        A coefficient is complex.
+    SolverBudgetError
+        The budget (seconds) ran out.
+
+    Examples
+    --------
+    >>> x, y = sp.symbols("x y")
+    >>> q = groebner_quotient([x**2 - 2, y**2 - x], [x, y])
+    >>> q.dimension, q.basis
+    (4, [(0, 0), (0, 1), (1, 0), (1, 1)])
+    """
+    from .solve import Quotient
+
+    gens = _core.as_gens(gens)
+    t = _core.terms(t, gens)
+    n = len(gens)
+    ring, basis, leads = decide(t, n, budget, names=gens)
+    normal, mats = multiplication_matrices(ring, basis, leads, budget)
+    mult = [_float_matrix(cols) for cols in mats]
+    unit = np.zeros(len(normal))
+    unit[0] = 1.0  # the monomial 1 comes first in the normal set
+    degree = max(sum(m) for m in leads)
+    info = {"groebner": len(basis), "exact": mats, "ring": ring}
+    return Quotient(normal, mult, unit, "groebner", degree, info)
+
+
+def _fmpq_mat(cols):
+    delta = len(cols)
+    return flint.fmpq_mat(
+        delta,
+        delta,
+        [
+            flint.fmpq(cols[j][i].numerator, cols[j][i].denominator)
+            for i in range(delta)
+            for j in range(delta)
+        ],
+    )
+
+
+def multiplicity_structure(mats, rng=None, tries=3):
+    """Exact multiplicities of the roots: ``(c, [(p_m as fmpz_poly, m), …])`` for t = Σ c_i x_i.
+
+    χ_t = det(T − M_t) is first reduced modulo a random prime; squarefree there ⇒ squarefree over ℚ
+    ⇒ every root simple and separated by t: returns ``(c, None)``. Otherwise χ_t over ℚ and its
+    squarefree decomposition Π p_m^m; t is kept when some other random t gives the same decomposition
+    degrees (a non-separating t merges roots and changes them).
+    """
+    rng = np.random.default_rng(rng)
+    n = len(mats)
+    delta = len(mats[0])
+    best = None
+    for _ in range(tries):
+        c = [int(v) for v in rng.integers(-99, 100, n)]
+        cols = [[sum(c[i] * mats[i][j][k] for i in range(n)) for k in range(delta)] for j in range(delta)]
+        p = random_prime(random.Random(int(rng.integers(2**31))))
+        try:
+            mod = flint.nmod_mat(
+                delta,
+                delta,
+                [
+                    int(cols[j][i].numerator * pow(cols[j][i].denominator, -1, p) % p)
+                    for i in range(delta)
+                    for j in range(delta)
+                ],
+                p,
+            )
+        except ValueError:  # a denominator divisible by p
+            continue
+        chi = mod.charpoly()
+        if chi.gcd(chi.derivative()).degree() == 0:
+            return c, None
+        exact = _fmpq_mat(cols).charpoly()
+        num = flint.fmpz_poly([int((exact[k] * exact.denom()).p) for k in range(exact.degree() + 1)])
+        _, factors = num.factor_squarefree()
+        degrees = sorted((f.degree(), m) for f, m in factors)
+        if best is not None and best[2] == degrees:
+            return best[0], best[1]
+        if best is None or sum(d for d, _ in degrees) > sum(d for d, _ in best[2]):
+            best = (c, [(f, int(m)) for f, m in factors], degrees)
+    return best[0], best[1] if best is not None else None
