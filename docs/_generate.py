@@ -7,8 +7,9 @@ Everything lands in ``docs/generated/`` (git-ignored) and is rewritten on every 
 * ``reproduce.md``: every registered reproduction item with its kind, title and the printed values and
   tolerances of its ``expected.toml`` (each check's fields as the file gives them);
 * ``errata.md``: the ``ERRATA.md`` of every paper folder;
-* ``corpus.md``: the shipped theorem corpus proved by every method (cached by the hash of the provers'
-  sources and the statements, so a rebuild without changes costs nothing);
+* ``corpus.md``: the shipped corpora — ours, GCLC's collection, JGEX-AG-231 — proved by the methods
+  (cached by the hash of the provers' sources and the corpus files, so a rebuild without changes costs
+  nothing);
 * ``notebooks/``: copies of ``notebooks/*.ipynb``, executed by MyST-NB.
 """
 
@@ -36,7 +37,7 @@ def write_all(out, quick=False):
     api(out / "api")
     reproduce_page(out / "reproduce.md")
     errata_page(out / "errata.md")
-    corpus_page(out / "corpus.md", methods=("wu",) if quick else None)
+    corpus_page(out / "corpus.md", methods=("wu",) if quick else None, quick=quick)
     notebooks(out / "notebooks")
 
 
@@ -133,44 +134,135 @@ def _shift_heading(line, shift):
     return "#" * max(2, min(level + shift, 2 + (level > 1))) + line[level:]
 
 
-def _corpus_key(methods):
-    from symnum.proving.runner import corpus_paths
-
+def _cached(name, key_parts, compute):
+    """`compute()` (a JSON value), cached under docs/_build by the hash of the provers' and the engine's
+    sources, the corpus files and `key_parts`: a rebuild without changes costs nothing."""
     h = hashlib.sha256()
-    sources = sorted((ROOT / "symnum" / "proving").glob("*.py")) + sorted(
+    sources = sorted((ROOT / "symnum" / "proving").rglob("*.py")) + sorted(
         (ROOT / "symnum" / "polys").glob("*.py")
     )
-    for p in sources + sorted(corpus_paths()):
+    for p in sources:
         h.update(p.read_bytes())
-    h.update(",".join(methods).encode())
-    return h.hexdigest()[:16]
+    for part in key_parts:
+        h.update(part.read_bytes() if isinstance(part, Path) else str(part).encode())
+    cache = ROOT / "docs" / "_build" / ".corpus-cache" / f"{name}-{h.hexdigest()[:16]}.json"
+    if cache.exists():
+        return json.loads(cache.read_text())
+    value = compute()
+    cache.parent.mkdir(parents=True, exist_ok=True)
+    cache.write_text(json.dumps(value))
+    return value
 
 
-def corpus_page(path, timeout=10.0, methods=None):
-    from symnum.proving.runner import METHODS, method_summary, run_corpus
+def _summary_table(summary, methods, extra=""):
+    lines = [
+        "| method | proved | disproved | unknown | timeout | error | median s | max s |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for m in methods:
+        s = summary[m]
+        lines.append(
+            f"| {m} | {s['proved']} | {s['disproved']} | {s['unknown']} | {s['timeout']} | "
+            f"{s.get('error', 0)} | {s['median_seconds']:.3f} | {s['max_seconds']:.2f} |"
+        )
+    return lines + ([extra] if extra else [])
+
+
+def _status_cells(row, methods):
+    return [f"{row['methods'][m]['status']} ({row['methods'][m]['seconds']:.2f} s)" for m in methods]
+
+
+def corpus_page(path, timeout=10.0, methods=None, quick=False):
+    """The results of every shipped corpus: ours (``symnum/proving/corpus``), GCLC's collection and
+    AlphaGeometry's JGEX-AG-231, regenerated with the documentation (cached)."""
+    from symnum.proving.runner import METHODS, corpus_paths, method_summary, run_corpus
 
     methods = tuple(methods or METHODS)  # the statements below are proved by these, in this build
-    cache = ROOT / "docs" / "_build" / ".corpus-cache" / f"{_corpus_key(methods)}.json"
-    if cache.exists():
-        rows = json.loads(cache.read_text())
-    else:
-        rows = run_corpus(methods, timeout)
-        cache.parent.mkdir(parents=True, exist_ok=True)
-        cache.write_text(json.dumps(rows))
-    lines = ["# Theorem corpus", "",
-             f"The statements shipped in `symnum/proving/corpus/` proved by each method with a {timeout:g} s "
-             "CPU budget (`symnum prove --corpus`), regenerated with the documentation. `expect` is the "
-             "statement's truth: a `proved` false statement would be a bug.", ""]  # fmt: skip
-    lines += ["| method | proved | disproved | unknown | timeout | median s |", "|---|---|---|---|---|---|"]
-    for m in methods:
-        s = method_summary(rows, m)
-        lines.append(f"| {m} | {s['proved']} | {s['disproved']} | {s['unknown']} | {s['timeout']} | "
-                     f"{s['median_seconds']:.3f} |")  # fmt: skip
+    rows = _cached(
+        "corpus", [*sorted(corpus_paths()), *methods, timeout], lambda: run_corpus(methods, timeout)
+    )
+    lines = [
+        "# Theorem corpora",
+        "",
+        "Every corpus symnum ships, proved by each method with a CPU budget per statement and method, "
+        "regenerated with the documentation. A `proved` false statement would be a bug.",
+        "",
+        "## symnum's corpus",
+        "",
+        f"The statements of `symnum/proving/corpus/` (`symnum prove --corpus`, {timeout:g} s). `expect` "
+        "is the statement's truth.",
+        "",
+    ]
+    summary = {m: method_summary(rows, m) for m in methods}
+    lines += _summary_table(summary, methods)
     lines += ["", "| statement | expect | " + " | ".join(methods) + " |", "|---|---|" + "---|" * len(methods)]
-    for r in rows:
-        cells = [f"{r['methods'][m]['status']} ({r['methods'][m]['seconds']:.2f} s)" for m in methods]
-        lines.append(f"| {r['name']} | {str(r['expect']).lower()} | " + " | ".join(cells) + " |")
+    lines += [
+        f"| {r['name']} | {str(r['expect']).lower()} | " + " | ".join(_status_cells(r, methods)) + " |"
+        for r in rows
+    ]
+    if not quick:
+        lines += gclc_section(timeout, methods) + ag_section(timeout)
     _write(path, "\n".join(lines) + "\n")
+
+
+def gclc_section(timeout, methods):
+    """GCLC's 104-theorem collection (``symnum prove --gclc gclc:GoranPredovicCollection``)."""
+    from symnum.proving.gclc import gclc_paths, read_collection
+    from symnum.proving.gclc_report import run_gclc
+
+    name = "gclc:GoranPredovicCollection"
+
+    def compute():
+        rep = run_gclc(read_collection(name), methods, timeout)
+        return {"summary": rep["summary"], "theorems": rep["theorems"], "unproved": rep["unproved"]}
+
+    rep = _cached("gclc", [*gclc_paths(name), *methods, timeout], compute)
+    s = rep["summary"]
+    lines = [
+        "",
+        "## GCLC's prover collection",
+        "",
+        f"`{name}` (P. Janičić's GCLC, MIT; {s['any']['theorems']} theorems, {timeout:g} s per "
+        f"conjecture and method). Proved by some method: **{s['any']['proved']}** of "
+        f"{s['any']['theorems']}; GCLC's own counts are in the reproduction item `gclc:corpus`.",
+        "",
+    ]
+    lines += _summary_table(s, methods)
+    if rep["unproved"]:
+        lines += ["", "Not proved:", ""] + [f"- `{u['name']}`: {u['reason']}" for u in rep["unproved"]]
+    return lines
+
+
+def ag_section(timeout, methods=("wu",)):
+    """AlphaGeometry's JGEX-AG-231 (``symnum prove --ag ag:jgex``) by Wu's method (the fastest; every
+    method takes ~15 minutes of CPU, too long for a documentation build)."""
+    from symnum.proving.alphageometry import load, prepare_all, run_ag
+    from symnum.proving.corpora import corpus_path
+
+    def compute():
+        problems, defs = load()
+        rep = run_ag(prepare_all(problems, defs), methods, timeout)
+        return {"summary": rep["summary"], "problems": rep["problems"], "unproved": rep["unproved"]}
+
+    rep = _cached("ag", [corpus_path("ag:jgex"), corpus_path("ag:defs"), *methods, timeout], compute)
+    s, p = rep["summary"], rep["problems"]
+    lines = [
+        "",
+        "## AlphaGeometry's JGEX-AG-231",
+        "",
+        f"`ag:jgex` (Trinh et al., Nature 2024; {p['read']} problems read, {p['translated']} translated, "
+        f"the goal holding on the figure for {p['goal_holds_on_figure']}; {timeout:g} s per problem and "
+        f"method, Wu's method only here — `python benchmarks/alphageometry.py` runs every "
+        f"method). Proved: **{s['any']['proved']}** of {s['any']['problems']} "
+        "(AlphaGeometry, published: 228).",
+        "",
+    ]
+    lines += _summary_table(s, methods)
+    if rep["unproved"]:
+        lines += ["", "Not proved:", ""] + [
+            f"- `{u['problem']}`: {u['reason'][:300]}" for u in rep["unproved"]
+        ]
+    return lines
 
 
 def notebooks(out):
