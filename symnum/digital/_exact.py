@@ -127,7 +127,8 @@ def _mpf_fraction(x):
     if isinstance(x, mpmath.mpf):
         if not mpmath.isfinite(x):
             raise ValueError(f"{x!r} is not finite")
-        man, exp = int(x.man), int(x.exp)
+        # mpf.man is the unsigned mantissa: the sign is separate
+        man, exp = (-1 if x < 0 else 1) * int(x.man), int(x.exp)
         return Fraction(man * 2**exp) if exp >= 0 else Fraction(man, 2**-exp)
     return None
 
