@@ -103,8 +103,8 @@ def configure(group):
     lines += ["do_not_mutate ="] + [f"    {g}" for g in spec["skip"]]
     # one profile for every run: hypothesis's 200 examples from a fixed seed (--runslow would pick 5000)
     lines += ["pytest_add_cli_args ="]
-    lines += [f"    {a}" for a in ("--runslow", "-p", "no:cacheprovider", "-q", "--hypothesis-profile=symnum",
-                                   "--hypothesis-seed=0")]  # fmt: skip
+    lines += [f"    {a}" for a in ("--runslow", "-p", "no:cacheprovider", "-p", "mutation_plugin", "-q",
+                                   "--hypothesis-profile=symnum", "--hypothesis-seed=0")]  # fmt: skip
     lines += ["pytest_add_cli_args_test_selection ="] + [f"    {t}" for t in spec["tests"]]
     lines += [f"    --deselect={t}" for t in spec["deselect"]]
     lines += [f"    {DOCTESTS}", f"    {GATE}"]
@@ -112,6 +112,9 @@ def configure(group):
     text = re.sub(r"\n\[mutmut\]\n(?:.*\n?)*?(?=\n\[|\Z)", "\n", cfg.read_text())
     cfg.write_text(text.rstrip() + "\n\n" + "\n".join(lines) + "\n")
     os.environ["SYMNUM_MUTATION_DOCTESTS"] = " ".join(module_name(p) for p in mutated_files(spec))
+    # mutation_plugin (caches emptied in each mutant's process) is imported from .ci
+    path = [str(Path(".ci").resolve()), *filter(None, [os.environ.get("PYTHONPATH")])]
+    os.environ["PYTHONPATH"] = os.pathsep.join(path)
 
 
 def results(spec):
