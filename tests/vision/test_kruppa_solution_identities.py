@@ -7,6 +7,8 @@ null space one-dimensional (spec §9.2 check 9). Each is checked here on a balan
 scalings), where a wrong scale factor would show.
 """
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -75,3 +77,20 @@ def test_singular_values_are_the_smallest_ascending_with_a_one_dimensional_null_
     assert np.all(np.diff(s) >= 0) and s[0] >= 0
     # exact data: one null vector, far below the next singular value (the gap read as null_dim = 1)
     assert sol.null_dim == 1 and s[0] < 1e-6 * s[1]
+
+
+def test_kept_coefficients_complement_the_best_minor_of_J():
+    """J of (2.14) is the derivative of M e' in v = (M11, M22, M33, M12, M13, M23) (M e' = 0 for every
+    K, k); the three coefficients kept are those outside its 3×3 minor of largest |det|."""
+    Fs, _ = _fundamentals()
+    for F in Fs:
+        _, e2 = epipolar.epipoles(epipolar.normalize_f(F))
+        J = np.zeros((3, 6))
+        for m, (i, j) in enumerate(kruppa.PAIRS):
+            E = np.zeros((3, 3))
+            E[i, j] = E[j, i] = 1.0
+            J[:, m] = E @ e2
+        minors = {c: abs(np.linalg.det(J[:, c])) for c in itertools.combinations(range(6), 3)}
+        best = max(minors, key=minors.get)
+        _, kept = kruppa.pair_quadrics(F)
+        assert kept == tuple(s for s in range(6) if s not in best)
