@@ -48,6 +48,14 @@ EQUIVALENT = Path(".ci/mutation-equivalent.toml")
 SWEEP_FULL = "tests/digital/test_digital_sweep.py::test_exhaustive_sweep_every_radius_to_10_000_every_k_to_20"
 # The 10^6-pose P3P runs (a minute each) repeat the 2x10^4-pose test of the same code path at a finer rate.
 P3P_MILLION = "tests/vision/test_p3p.py::test_random_poses_million"
+# The slow, high-dimensional versions of the rotation tests (n up to 15, minutes each), whose low-dimensional
+# versions run in the selection anyway.
+ROTATIONS_FULL = [
+    "tests/rotations/test_decompose.py::test_exact_rotations_reconstruct_full",
+    "tests/rotations/test_issue20_findings.py::test_default_ga_exact_on_uniform_and_clustered_angles_full",
+    "tests/rotations/test_invariant_baseline.py::test_adversarial_kinds_high_dimensions",
+]
+POLYS_FLOAT = ("_core", "_linalg", "resultants", "quotient", "solve", "iterative", "template", "systems")
 GROUPS = {
     "digital": {
         "mutate": ["symnum/digital/*.py"],
@@ -59,7 +67,7 @@ GROUPS = {
         "mutate": ["symnum/rotations/*.py"],
         "skip": ["symnum/rotations/__init__.py"],
         "tests": ["tests/rotations", "tests/property/test_decompose.py", "tests/property/test_validity.py"],
-        "deselect": [],
+        "deselect": ROTATIONS_FULL,
     },
     "vision": {
         "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "kruppa", "camera")],
@@ -67,10 +75,15 @@ GROUPS = {
         "tests": ["tests/vision", "tests/property/test_p3p.py"],
         "deselect": [P3P_MILLION],
     },
+    # The float and matrix layer of Part I ch. 1 that the items run (Macaulay/Sylvester/Bezoutian matrices,
+    # quotients, eigen- and power-iteration solving, the compiled P3P template); not the exact engine
+    # (ring, fraction, groebner, triangular and their solvers gbsolve, certify, modular, msolve), which the
+    # Part I and Part II items do not call (only symnum.proving does, for the prover items).
     "polys": {
-        "mutate": ["symnum/polys/*.py"],
-        "skip": ["symnum/polys/__init__.py"],
-        "tests": ["tests/polys", "tests/property/test_solve_system.py"],
+        "mutate": [f"symnum/polys/{m}.py" for m in POLYS_FLOAT],
+        "skip": [],
+        "tests": [f"tests/polys/test_{m}.py" for m in ("resultants", "solve", "iterative", "template")]
+        + ["tests/property/test_solve_system.py", "tests/property/test_kernels.py"],
         "deselect": [],
     },
 }  # fmt: skip
