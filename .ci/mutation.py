@@ -46,6 +46,8 @@ DOCTESTS = ".ci/mutation_doctests.py"
 EQUIVALENT = Path(".ci/mutation-equivalent.toml")
 # The exhaustive study of App. E (10^4 radii x 20 scales, ~10 minutes): its reduced versions are selected.
 SWEEP_FULL = "tests/digital/test_digital_sweep.py::test_exhaustive_sweep_every_radius_to_10_000_every_k_to_20"
+# The full grid of check 14 (1.5 minutes): its reduced grid runs in the selection.
+BOUND_FULL = "tests/digital/test_digital_checks.py::test_check_14_bound_421_full_grid"
 # The 10^6-pose P3P runs (a minute each) repeat the 2x10^4-pose test of the same code path at a finer rate.
 P3P_MILLION = "tests/vision/test_p3p.py::test_random_poses_million"
 # The slow, high-dimensional versions of the rotation tests (n up to 15, minutes each), whose low-dimensional
@@ -61,7 +63,7 @@ GROUPS = {
         "mutate": ["symnum/digital/*.py"],
         "skip": ["symnum/digital/__init__.py"],
         "tests": ["tests/digital", "tests/property/test_digital.py"],
-        "deselect": [SWEEP_FULL],
+        "deselect": [SWEEP_FULL, BOUND_FULL],
     },
     "rotations": {
         "mutate": ["symnum/rotations/*.py"],
