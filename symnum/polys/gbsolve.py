@@ -81,6 +81,8 @@ def exact_coefficient(c):
     """
     if isinstance(c, sp.Rational):
         return Fraction(int(c.p), int(c.q))
+    if isinstance(c, Fraction):
+        return c
     if isinstance(c, (int, np.integer)):
         return Fraction(int(c))
     if isinstance(c, sp.Float):
@@ -209,7 +211,7 @@ def modular_dimension(t, n, primes=2, seed=None, budget=None):
 def exact_basis(t, n, budget=None):
     """The reduced grevlex Gröbner basis over ℚ of the term dicts, and its leading monomials."""
     ring, polys = exact_ring(t, n)
-    basis = groebner(polys, deadline=budget)
+    basis = groebner(polys, deadline=budget, method="flint-first")
     return ring, basis, leading_monomials(basis)
 
 
@@ -242,15 +244,13 @@ def _format_leads(leads, names, limit=6):
     return ", ".join(out[:limit]) + (", …" if len(out) > limit else "")
 
 
-def _coords(nf, index, delta):
-    col = [Fraction(0)] * delta
-    for m, c in nf.raw.to_dict().items():
-        col[index[tuple(m)]] = Fraction(int(c.p), int(c.q))
-    return col
+def _coords(nf, index):
+    return {index[tuple(m)]: Fraction(int(c.p), int(c.q)) for m, c in nf.raw.to_dict().items()}
 
 
 def multiplication_matrices(ring, basis, leads, budget=None):
-    """Exact M_{x_1}..M_{x_n} (lists of Fraction columns) on the normal set of a zero-dimensional basis.
+    """Exact M_{x_1}..M_{x_n} on the normal set of a zero-dimensional basis: per matrix a list of columns,
+    each a dict {row: Fraction} of its nonzero entries.
 
     Column j of M_{x_i} = coordinates of NF(x_i b_j) in B; a product x_i b_j that is itself in B is a unit
     column; the others are reduced by :func:`~symnum.polys.groebner.normal_form` (FLINT's division).
@@ -258,7 +258,6 @@ def multiplication_matrices(ring, basis, leads, budget=None):
     n = ring.nvars
     normal = normal_set(leads, n)
     index = {m: k for k, m in enumerate(normal)}
-    delta = len(normal)
     gens = ring.gens
     mats = []
     for i in range(n):
@@ -268,20 +267,23 @@ def multiplication_matrices(ring, basis, leads, budget=None):
             e[i] += 1
             e = tuple(e)
             if e in index:
-                col = [Fraction(0)] * delta
-                col[index[e]] = Fraction(1)
+                col = {index[e]: Fraction(1)}
             else:
                 if budget is not None:
                     budget.check()
                 mono = ring.from_dict({b: 1}) * gens[i]
-                col = _coords(normal_form(mono, basis), index, delta)
+                col = _coords(normal_form(mono, basis), index)
             cols.append(col)
         mats.append(cols)
     return normal, mats
 
 
 def _float_matrix(cols):
-    return np.array([[float(c) for c in col] for col in cols]).T
+    out = np.zeros((len(cols), len(cols)))
+    for j, col in enumerate(cols):
+        for i, c in col.items():
+            out[i, j] = float(c)
+    return out
 
 
 def groebner_quotient(t, gens, budget=None):
@@ -318,57 +320,66 @@ def groebner_quotient(t, gens, budget=None):
     return Quotient(normal, mult, unit, "groebner", degree, info)
 
 
+def _combine(mats, c):
+    """Columns (dicts) of Σ c_i M_i."""
+    out = []
+    for j in range(len(mats[0])):
+        col = {}
+        for ci, m in zip(c, mats, strict=True):
+            if ci:
+                for i, v in m[j].items():
+                    col[i] = col.get(i, 0) + ci * v
+        out.append(col)
+    return out
+
+
 def _fmpq_mat(cols):
     delta = len(cols)
-    return flint.fmpq_mat(
-        delta,
-        delta,
-        [
-            flint.fmpq(cols[j][i].numerator, cols[j][i].denominator)
-            for i in range(delta)
-            for j in range(delta)
-        ],
-    )
+    mat = flint.fmpq_mat(delta, delta)
+    for j, col in enumerate(cols):
+        for i, v in col.items():
+            mat[i, j] = flint.fmpq(v.numerator, v.denominator)
+    return mat
+
+
+def _nmod_mat(cols, p):
+    delta = len(cols)
+    mat = flint.nmod_mat(delta, delta, p)
+    for j, col in enumerate(cols):
+        for i, v in col.items():
+            if v.denominator % p == 0:
+                return None
+            mat[i, j] = v.numerator * pow(v.denominator, -1, p) % p
+    return mat
 
 
 def multiplicity_structure(mats, rng=None, tries=3):
     """Exact multiplicities of the roots: ``(c, [(p_m as fmpz_poly, m), …])`` for t = Σ c_i x_i.
 
     χ_t = det(T − M_t) is first reduced modulo a random prime; squarefree there ⇒ squarefree over ℚ
-    ⇒ every root simple and separated by t: returns ``(c, None)``. Otherwise χ_t over ℚ and its
-    squarefree decomposition Π p_m^m; t is kept when some other random t gives the same decomposition
-    degrees (a non-separating t merges roots and changes them).
+    (the discriminant is a nonzero rational, nonzero mod p) ⇒ every root simple and separated by t:
+    returns ``(c, None)``. Otherwise χ_t over ℚ and its squarefree decomposition Π p_m^m; t is kept
+    when some other random t gives the same decomposition degrees (a non-separating t merges roots
+    and changes them).
     """
     rng = np.random.default_rng(rng)
     n = len(mats)
-    delta = len(mats[0])
     best = None
     for _ in range(tries):
         c = [int(v) for v in rng.integers(-99, 100, n)]
-        cols = [[sum(c[i] * mats[i][j][k] for i in range(n)) for k in range(delta)] for j in range(delta)]
-        p = random_prime(random.Random(int(rng.integers(2**31))))
-        try:
-            mod = flint.nmod_mat(
-                delta,
-                delta,
-                [
-                    int(cols[j][i].numerator * pow(cols[j][i].denominator, -1, p) % p)
-                    for i in range(delta)
-                    for j in range(delta)
-                ],
-                p,
-            )
-        except ValueError:  # a denominator divisible by p
+        cols = _combine(mats, c)
+        mod = _nmod_mat(cols, random_prime(random.Random(int(rng.integers(2**31)))))
+        if mod is None:  # a denominator divisible by the prime
             continue
         chi = mod.charpoly()
         if chi.gcd(chi.derivative()).degree() == 0:
             return c, None
         exact = _fmpq_mat(cols).charpoly()
-        num = flint.fmpz_poly([int((exact[k] * exact.denom()).p) for k in range(exact.degree() + 1)])
+        num = exact.numer()
         _, factors = num.factor_squarefree()
-        degrees = sorted((f.degree(), m) for f, m in factors)
+        degrees = sorted((f.degree(), int(m)) for f, m in factors)
         if best is not None and best[2] == degrees:
             return best[0], best[1]
         if best is None or sum(d for d, _ in degrees) > sum(d for d, _ in best[2]):
             best = (c, [(f, int(m)) for f, m in factors], degrees)
-    return best[0], best[1] if best is not None else None
+    return (best[0], best[1]) if best is not None else (c, None)

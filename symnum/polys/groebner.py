@@ -469,6 +469,11 @@ def _reduced(arith, basis, deadline=None):
     return sorted(out, key=lambda f: arith.key(arith.lead(f)), reverse=True)
 
 
+#: (ideal length, polynomial length, coefficient bits) within which ``method="flint-first"`` lets FLINT's
+#: Buchberger run: it either finishes quickly there or gives up in about 0.1 s
+FLINT_LIMITS = (200, 2000, 2000)
+
+
 def _flint_buchberger(arith, polys, limits=None):
     """FLINT's naive Buchberger in C within `limits`: ``(basis, finished)``."""
     vec = flint.fmpz_mpoly_vec(list(polys), arith.ctx)
@@ -516,8 +521,11 @@ def groebner(polys, *, reduced=True, deadline=None, method="auto"):
         inter-reduced).
     deadline : object with ``check()``, optional
         Called in the pair loop (e.g. :class:`symnum.proving.proof.Deadline`); it raises when time is up.
-    method : {"auto", "buchberger", "flint"}
-        See the module docstring.
+    method : {"auto", "buchberger", "flint", "flint-first"}
+        See the module docstring. ``"flint-first"`` (``QQ``/``ZZ``, degree orders) tries FLINT's
+        Buchberger within :data:`FLINT_LIMITS` and keeps its basis only when it finished, else runs this
+        module's loop: reimer-5 0.15 s instead of more than 200 s, at a cost of ≈ 0.1 s where FLINT
+        gives up (katsura-7, cyclic-6) and 0.4 s on katsura-6 (measured for issue 16).
 
     Returns
     -------
@@ -538,8 +546,8 @@ def groebner(polys, *, reduced=True, deadline=None, method="auto"):
     [x*u - 1, y - u**2]
     """
     ring, polys = _common_ring(polys)
-    if method not in ("auto", "buchberger", "flint"):
-        raise ValueError(f"unknown method {method!r}: 'auto', 'buchberger' or 'flint'")
+    if method not in ("auto", "buchberger", "flint", "flint-first"):
+        raise ValueError(f"unknown method {method!r}: 'auto', 'buchberger', 'flint' or 'flint-first'")
     arith = _arith(ring, deadline)
     raw = [arith.to_raw(p) for p in polys if not p.is_zero()]
     if not raw:
@@ -557,6 +565,12 @@ def groebner(polys, *, reduced=True, deadline=None, method="auto"):
 def _basis(arith, raw, deadline, method):
     """A (not necessarily reduced) Gröbner basis of raw polynomials, or ``[unit]``."""
     ring = arith.ring
+    if method == "flint-first":
+        if isinstance(arith, _IntegerArith) and ring.order != "lex":
+            basis, finished = _flint_buchberger(arith, raw, FLINT_LIMITS)
+            if finished:
+                return basis
+        method = "auto"
     if method == "flint":
         if not isinstance(arith, _IntegerArith):
             raise ValueError(f"method='flint' needs QQ or ZZ, not {ring.domain}")
