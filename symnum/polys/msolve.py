@@ -75,7 +75,7 @@ def write_input(t, n):
     x0,x1
     0
     x0^2-2,
-    x1-2*x0
+    -2*x0+x1
     """
     names = [f"x{i}" for i in range(n)]
     lines = []
