@@ -315,6 +315,7 @@ def write_report(group, seconds, children, add_to_previous=False):
 def run_group(group, children, rerun=False, sample=None):
     configure(group)
     names = []
+    start = time.time()  # generation and the test map (mutmut's "stats" run) included
     if rerun:
         if sample and not SAMPLE.exists():  # sample a full run's mutants (its test map is kept)
             draw_sample(results(GROUPS[group]), sample)
@@ -327,7 +328,6 @@ def run_group(group, children, rerun=False, sample=None):
         if sample:
             generate()
             names = draw_sample(results(GROUPS[group]), sample)
-    start = time.time()
     cmd = [str(mutmut_script()), "run", "--max-children", str(children), *names]
     Path("mutants").mkdir(exist_ok=True)
     with open(f"mutants/mutmut-{group}.log", "w") as log:  # its progress line is long: kept out of CI logs
