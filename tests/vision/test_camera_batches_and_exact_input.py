@@ -83,3 +83,51 @@ def test_synthetic_views_return_each_camera_pose():
 def test_synthetic_views_count(n):
     P, _, poses = camera.synthetic_views(n)
     assert P.shape == (n, 3, 4) and len(poses) == n
+
+
+def test_intrinsic_matrix_of_exact_parameters_is_the_float_one():
+    params = (Fraction(1345), Fraction(1983), Fraction(157, 100), Fraction(261), Fraction(201))
+    assert np.array_equal(camera.intrinsic_matrix(*params), camera.intrinsic_matrix(*map(float, params)))
+
+
+def test_normalised_cameras_of_focal_below_one_decode():
+    """K of a camera in normalised image units (focal lengths below 1, centre near 0) decodes like any
+    other: the decoding does not depend on the unit of the pixels."""
+    params = (0.7, 0.9, 1.4, 0.1, -0.2)
+    A = camera.intrinsic_matrix(*params)
+    cam = camera.intrinsics_from_K(A @ A.T)
+    assert bool(cam.valid) and cam.reason.item() == ""
+    assert np.allclose(cam.as_tuple(), params, rtol=1e-12)
+    # K22 − v0² = 0.25 − 0.25 = 0 (b = 0): not a camera, at the same small scale
+    flat = camera.intrinsics_from_K(np.array([[0.5, 0.0, 0.1], [0.0, 0.25, 0.5], [0.1, 0.5, 1.0]]))
+    assert not bool(flat.valid) and flat.reason.item() == "not positive definite"
+
+
+def test_residuals_are_per_camera_and_nan_where_not_a_camera():
+    K, _ = _batch_of_K()
+    K = K * (1 + 1e-9 * np.random.default_rng(0).standard_normal(K.shape))  # not exactly A Aᵀ
+    K = (K + np.swapaxes(K, -1, -2)) / 2
+    K[2] = np.diag([-1.0, 1.0, 1.0])  # not positive definite
+    cam = camera.intrinsics_from_K(K)
+    assert cam.valid.tolist() == [True, True, False, True]
+    assert cam.reason.tolist() == ["", "", "not positive definite", ""]
+    assert np.isnan(cam.residual[2]) and np.all(np.isfinite(cam.residual[[0, 1, 3]]))
+    for i in (0, 1, 3):
+        assert cam.residual[i] == camera.intrinsics_from_K(K[i]).residual
+    assert np.all(cam.residual[[0, 1, 3]] > 0) and np.all(cam.residual[[0, 1, 3]] < 1e-6)
+
+
+def test_project_and_look_at_batched_equal_one_at_a_time():
+    centres = np.array([[0.0, -10, 2], [5, -8, 1], [-4, -9, 3], [1, 1, 12]])
+    R, t = camera.look_at(centres, [0.0, 0, 0])
+    assert R.shape == (4, 3, 3) and t.shape == (4, 3)
+    A = camera.intrinsic_matrix(*camera.THESIS_INTRINSICS)
+    P = camera.projection_matrix(A, R, t)
+    X = np.random.default_rng(1).uniform(-1, 1, (4, 5, 3))  # one point set per camera
+    pix = camera.project(P, X)
+    assert pix.shape == (4, 5, 2)
+    for k in range(4):
+        Rk, tk = camera.look_at(centres[k], [0.0, 0, 0])
+        assert np.allclose(R[k], Rk, rtol=1e-14) and np.allclose(t[k], tk, rtol=1e-14)
+        assert np.allclose(pix[k], camera.project(P[k], X[k]), rtol=1e-14)
+        assert np.allclose(Rk @ Rk.T, np.eye(3), atol=1e-14)
