@@ -10,10 +10,10 @@ well-separated simple root is found and certified, and every other root says why
 
 import numpy as np
 import sympy as sp
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from symnum.polys import solve_system
+from symnum.polys import PositiveDimensionalError, SolverBudgetError, solve_system
 
 X, Y = sp.symbols("x y")
 KINDS = ("generic", "clustered", "multiple")
@@ -208,3 +208,54 @@ def test_numerically_singular_d_is_not_taken_for_a_quotient():
     true = np.array([[1.58395521, -3.6294534], [0.47382067, 1.66166349], [0.33617232, 2.32189373]])
     for z in true:  # the first is ill-conditioned (condition ~1e11): found to 1e-5, and not certified
         assert np.abs(sol.roots - z).max(axis=1).min() <= 1e-4
+
+
+# --- issue 16: a zero-dimensional system is never called positive-dimensional ---------------------------
+
+
+@st.composite
+def three_unknowns(draw):
+    """(polys, roots, multiplicities): Π (x − a_j)^{m_j}, y − L_1(x), z − L_2(x), made dense by a random
+    unimodular rational change of variables and by adding multiples of the first equation."""
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    k = draw(st.integers(1, 4))
+    xs = sorted({_rational(v, 3) for v in rng.uniform(-3, 3, k)})
+    mult = [int(m) for m in rng.integers(1, 3, len(xs))]
+    z_ = sp.Symbol("z")
+    f1 = sp.Mul(*[(X - a) ** m for a, m in zip(xs, mult, strict=True)])
+    lines = [_line(xs, rng, X) for _ in range(2)]
+    polys = [f1, Y - lines[0], z_ - lines[1] + int(rng.integers(0, 2)) * f1]
+    a, b = (_rational(v, 1) for v in rng.uniform(-1, 1, 2))
+    change = {X: X + a * Y, Y: Y + b * z_}  # unimodular: det 1
+    polys = [sp.expand(p.subs(change, simultaneous=True)) for p in polys]
+    polys[1] = sp.expand(polys[1] + polys[0] * int(rng.integers(0, 2)))
+    return polys, [X, Y, z_], int(sum(mult))
+
+
+def _line(xs, rng, var):
+    ys = [_rational(v, 3) for v in rng.uniform(-3, 3, len(xs))]
+    return sp.interpolate(list(zip(xs, ys, strict=True)), var) if len(xs) > 1 else ys[0]
+
+
+@settings(max_examples=60)  # three routes per example; the class above runs 200
+@given(systems(), st.sampled_from(["auto", "groebner", "nullspace"]))
+def test_zero_dimensional_systems_are_never_called_positive_dimensional(system, method):
+    polys, true, mult, kind, scale = system
+    try:
+        sol = solve_system(polys, [X, Y], method=method, rng=0)
+    except PositiveDimensionalError as exc:  # pragma: no cover - the property
+        raise AssertionError(f"a zero-dimensional system was called positive-dimensional: {exc}") from None
+    except SolverBudgetError:
+        assert method == "nullspace"  # a numerical route may give up, saying so, but never claim
+        return
+    if method != "nullspace":
+        assert sol.dimension == int(mult.sum()) == int(sol.multiplicity.sum())
+
+
+@settings(max_examples=60)
+@given(three_unknowns())
+def test_zero_dimensional_systems_in_three_unknowns(system):
+    polys, gens, count = system
+    sol = solve_system(polys, gens, rng=0)  # never PositiveDimensionalError
+    assert sol.dimension == count == int(sol.multiplicity.sum())
+    assert np.all(sol.residuals[sol.multiplicity == 1] <= 1e-10)
