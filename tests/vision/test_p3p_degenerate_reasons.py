@@ -1,6 +1,6 @@
 """P3P on degenerate and unusual input (Bondyfalat 2000, §2.1, system (2.1)): each degenerate case is
-rejected with its own reason, the degeneracy tests do not depend on the unit of length, and exact or
-integer input gives the float answer."""
+rejected with its own reason, the degeneracy tests do not depend on the unit of length, exact or
+integer input gives the float answer, and a pose that puts a point behind the camera is a violation."""
 
 from fractions import Fraction
 
@@ -79,3 +79,14 @@ def test_integer_sides_whose_squares_overflow_int64(method):
     xb, maskb = p3p.distances(*big, alpha, beta, gamma, method=method)
     assert np.array_equal(maskb, mask)
     assert np.allclose(xb[mask] / scale, x[mask], rtol=1e-9)
+
+
+@pytest.mark.parametrize("k", [0, 1, 2])
+def test_a_point_behind_the_camera_is_a_violation_of_one_whichever_it_is(k):
+    """pose_residuals: the bearing of point k points away from it (the point is behind the camera):
+    the violation is 1 (not the distance 2 between opposite unit vectors), for each of the three."""
+    X = np.array([[0.0, 0, 5], [1, 0, 6], [0, 1, 4]])
+    y = X / np.linalg.norm(X, axis=1, keepdims=True)
+    assert p3p.pose_residuals(np.eye(3), np.zeros(3), X, y) == 0.0
+    y[k] = -y[k]
+    assert p3p.pose_residuals(np.eye(3), np.zeros(3), X, y) == 1.0
