@@ -942,7 +942,9 @@ def solve_system(
         matrices from a reduced Gröbner basis over ℚ (:mod:`.gbsolve`), which also decides the dimension
         exactly; ``msolve`` the external msolve program (:mod:`.msolve`, optional). ``auto`` takes the
         Macaulay route for small square systems (:data:`AUTO_MACAULAY_SIZE`) and verifies it, falling back
-        to the null-space and then the Gröbner route; larger systems go to the Gröbner route directly.
+        to the null-space and then the Gröbner route; larger systems go to msolve when it is installed
+        (``info["delegated"] == "msolve"``; ``SYMNUM_MSOLVE=off`` switches that off), else to the Gröbner
+        route.
     rng : seed or numpy Generator
         For the random linear form f_0 (the eigenproblem of M_{f0}ᵀ).
     polish : bool
@@ -1043,7 +1045,7 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget)
             "is empty or of positive dimension, and only the Gröbner route (rational coefficients) decides"
         )
     if method == "auto" and exact and _macaulay_size(balanced, rgens) > AUTO_MACAULAY_SIZE:
-        return by_groebner()
+        return _delegate(t, gens, polish, tol, by_groebner)
     try:
         q = quotient(balanced, rgens, method=method)
         out = _solve_from_quotient(q, *args)
@@ -1059,6 +1061,26 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget)
         # unverified or multiple roots: the Gröbner route has exact multiplicities (x² − 10¹², y² − 10⁻⁶x
         # came back from the Macaulay route as two "double" roots with y = 0)
         return by_groebner("the matrix route left roots uncertified")
+    return out
+
+
+def _delegate(t, gens, polish, tol, by_groebner):
+    """`auto` beyond the Macaulay size: msolve when it is installed (and not switched off by
+    ``SYMNUM_MSOLVE=off``), else the Gröbner route. msolve's dimension claims are modular: they are
+    confirmed by the exact basis; its failures fall back to the Gröbner route."""
+    from . import msolve
+
+    if not msolve.available():
+        return by_groebner()
+    try:
+        out = msolve.solve(t, gens, polish=polish, tol=tol)
+    except (PositiveDimensionalError, InconsistentSystemError, msolve.MsolveError, SolverBudgetError) as exc:
+        return by_groebner(f"msolve: {type(exc).__name__}: {exc}")
+    if out.info["msolve"]["degree"] != len(out) or not out.certified.all():
+        return by_groebner(
+            "msolve's roots: multiple or uncertified ones (the Gröbner route has exact multiplicities)"
+        )
+    out.info["delegated"] = "msolve"
     return out
 
 

@@ -287,3 +287,14 @@ def test_msolve_errors_are_surfaced():
         polys.solve_system([X * Y, X**2 - X * Y], [X, Y], method="msolve")
     with pytest.raises(polys.InconsistentSystemError):
         polys.solve_system([X * Y - 1, X * Y - 2], [X, Y], method="msolve")
+
+
+@needs_msolve
+def test_auto_delegates_large_systems_to_msolve_and_can_be_switched_off(monkeypatch):
+    system, gens = systems.katsura(6)
+    sol = polys.solve_system(system, gens, rng=0)
+    assert sol.info.get("delegated") == "msolve" and len(sol) == 64 and sol.certified.all()
+    monkeypatch.setenv("SYMNUM_MSOLVE", "off")
+    assert not msolve.available()
+    own = polys.solve_system(system, gens, rng=0)
+    assert own.method == "groebner" and "delegated" not in own.info and len(own) == 64
