@@ -111,3 +111,14 @@ def test_compare_baselines_rows_match_their_parts():
     assert euler["max_distance"] == max(
         baselines.max_distance(baselines.arithmetized_circle(r), r) for r in radii
     )
+
+
+def test_closing_is_last_pixel_next_to_the_first():
+    assert baselines._closes([(0, 5), (1, 5), (2, 4), (1, 4)])
+    assert not baselines._closes([(0, 5), (1, 5), (2, 4), (3, 3)])  # a connected arc that does not close
+
+
+def test_max_distance_of_object_integer_pixels():
+    """Pixels as object ints (what the schemes return when int64 cannot hold them)."""
+    pixels = np.array([[3, 4], [0, 6]], dtype=object)
+    assert baselines.max_distance(pixels, 5) == pytest.approx(1.0)

@@ -103,3 +103,10 @@ def test_region_flags_index_the_step_starts():
     points = np.array([(0, 0), (2, 0), (2, 1), (5, 1)])
     region = np.array([True, False, False, False])
     assert violations(points, region).tolist() == [0]
+
+
+def test_is_connected_means_no_break():
+    from symnum.digital.connectivity import is_connected
+
+    assert is_connected([(0, 0), (1, 1), (2, 1)]) and is_connected([(5, 5)])
+    assert not is_connected([(0, 0), (2, 0)]) and not is_connected([(0, 0), (2, 0), (3, 0), (5, 0)])

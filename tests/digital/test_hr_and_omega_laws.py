@@ -109,3 +109,7 @@ def test_omega_negation_and_order_from_some_rank_on():
     assert late.equals(n, window=range(1, 33), tail=3)
     assert not late.equals(n, window=range(1, 33), tail=None)
     assert not late.equals(n, window=range(1, 33), tail=4)
+
+
+def test_omega_integer_repr_shows_its_first_five_levels():
+    assert repr(OmegaInteger.identity() * 3) == "OmegaInteger((3, 6, 9, 12, 15, ...))"

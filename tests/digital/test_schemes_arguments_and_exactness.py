@@ -153,3 +153,13 @@ def test_general_heun_scheme_equals_scheme_4_on_the_circle(scale):
 
 def test_scales_are_the_thesis_three():
     assert schemes.SCALES == ("omega", "alpha", "beta")
+
+
+@pytest.mark.parametrize("scale, d", [("alpha", 9), ("beta", 6)])
+@pytest.mark.parametrize("scheme", [euler_scheme, heun_scheme])
+def test_split_schemes_of_a_time_dependent_ode_are_the_omega_scheme_split(scale, d, scheme):
+    """Schemes 8, 9, 11, 12 against 7, 10 for z' = 1 − t z (non-autonomous: F reads T as well as Z)."""
+    F = arithmetize(lambda t, z: (1 - t * z[0],), 6 * 9)
+    omega = scheme(F, "1/3", ("1/2",), 6, 9, 15, "omega")
+    split = scheme(F, "1/3", ("1/2",), 6, 9, 15, scale)
+    assert np.array_equal(split[:, :2] * d + split[:, 2:], omega)
