@@ -17,10 +17,21 @@ In one run it prints
 then says which targets are met: every Table 1.1 row under 1 s, katsura-5 complete in under 0.5 s, at least
 10× faster than SymPy on every system SymPy finishes.
 
+``--families`` (issue 16) runs instead, once per system and each in its own process with a deadline
+(``--timeout``, default 60 s): :func:`symnum.polys.solve_system` with ``method="auto"``, ``"groebner"`` and
+``"macaulay"``, msolve itself (``-P 1``: the parametrization of every complex root; the reference) and
+SymPy's ``solve_poly_system`` on katsura-4…7, cyclic-4…6, eco-5…7, noon-3…5, reimer-3…5 and the issue's
+hard cases. It prints CPU seconds (ours: the process's own CPU plus its children's, so that msolve's time
+counts when ``auto`` delegates to it, marked ``*``), roots found / certified, and the ratios to msolve and
+SymPy, then the targets: ``auto`` within 3× of msolve on katsura-7, cyclic-6, eco-7, noon-5, reimer-5;
+``groebner`` complete within the deadline there; never fewer roots than SymPy and ≥ 10× faster where it
+finishes.
+
 BLAS runs on one thread (``OPENBLAS_NUM_THREADS=1`` unless set): the matrices here are small, and on a shared
 machine extra BLAS threads only contend.
 
     python benchmarks/polys.py [--repeat 5] [--batch 100000] [--sympy-timeout 120]
+    python benchmarks/polys.py --families [--timeout 60] [--only katsura-7,noon-5]
 """
 
 import os
@@ -225,12 +236,216 @@ def bench_template(batch, repeat):
     )
 
 
+FAMILIES = [
+    *[("katsura", n) for n in (4, 5, 6, 7)],
+    *[("cyclic", n) for n in (4, 5, 6)],
+    *[("eco", n) for n in (5, 6, 7)],
+    *[("noon", n) for n in (3, 4, 5)],
+    *[("reimer", n) for n in (3, 4, 5)],
+    ("hard", "scales"),
+    ("hard", "triple"),
+    ("hard", "big-coefficients"),
+    ("hard", "line-and-points"),
+    ("hard", "inconsistent"),
+]
+TARGETS = {"katsura-7", "cyclic-6", "eco-7", "noon-5", "reimer-5"}
+
+FAMILY_SYSTEM = r"""
+import sympy as sp
+from symnum.polys import systems
+
+
+def reimer(n):
+    x = list(sp.symbols(f"x1:{n + 1}"))
+    return [sp.expand(sum((-1) ** j * 2 * x[j] ** k for j in range(n)) - 1) for k in range(2, n + 2)], x
+
+
+def system(name, n):
+    if name == "reimer":
+        return reimer(int(n))
+    if name != "hard":
+        return getattr(systems, name)(int(n))
+    x, y, z = sp.symbols("x y z")
+    return {
+        "scales": ([x**2 - 10**12, y**2 - sp.Rational(1, 10**6) * x], [x, y]),
+        "triple": ([(x - 1) ** 3 * (x + 2), y - x**2], [x, y]),
+        "big-coefficients": ([x**2 + 10**12 * y - 3 * 10**12, 10**12 * y**2 - 10**12], [x, y]),
+        "line-and-points": ([x * (x - 1), (x - 1) * y * (y - 2), x * z, (x - 1) * z], [x, y, z]),
+        "inconsistent": ([x**2 + y**2 - 1, x**2 + y**2 - 2], [x, y]),
+    }[n]
+"""
+
+FAMILY_WORKER = (
+    FAMILY_SYSTEM
+    + r"""
+import json, resource, sys, time, numpy as np
+from symnum import polys
+from symnum.polys.solve import PolyEval
+from symnum.polys import _core
+
+name, n, method = sys.argv[1:4]
+eqs, gens = system(name, n)
+start, cpu = time.perf_counter(), time.process_time()
+out = {}
+try:
+    if method == "sympy":
+        sols = sp.solve_poly_system(eqs, *gens)
+        roots = np.array([[complex(sp.N(v, 30)) for v in s] for s in (sols or [])], dtype=complex)
+        out["roots"] = len(roots)
+        if len(roots):
+            out["residual"] = float(PolyEval(_core.terms(eqs, gens), len(gens)).backward_error(roots).max())
+    else:
+        sol = polys.solve_system(eqs, gens, method=method, rng=0)
+        out.update(roots=len(sol), certified=int(sol.certified.sum()), dimension=sol.dimension,
+                   multiplicity=int(sol.multiplicity.sum()), residual=float(sol.residuals.max()),
+                   route=sol.method, delegated=sol.info.get("delegated"))
+except Exception as exc:
+    out["error"] = f"{type(exc).__name__}: {' '.join(str(exc).split())[:90]}"
+children = resource.getrusage(resource.RUSAGE_CHILDREN)
+out["cpu"] = time.process_time() - cpu + children.ru_utime + children.ru_stime
+out["wall"] = time.perf_counter() - start
+print(json.dumps(out))
+"""
+)
+
+MSOLVE_WRITER = (
+    FAMILY_SYSTEM
+    + r"""
+import sys
+from symnum.polys import _core, msolve
+eqs, gens = system(sys.argv[1], sys.argv[2])
+sys.stdout.write(msolve.write_input(_core.terms(eqs, gens), len(gens)))
+"""
+)
+
+
+def _family_run(name, n, method, timeout):
+    cmd = [sys.executable, "-c", FAMILY_WORKER, name, str(n), method]
+    try:
+        done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return {"error": f"did not finish in {timeout:g} s", "cpu": None}
+    lines = done.stdout.strip().splitlines()
+    if done.returncode != 0 or not lines:
+        return {"error": (done.stderr.strip().splitlines() or ["crashed"])[-1][:90], "cpu": None}
+    return json.loads(lines[-1])
+
+
+def _msolve_run(name, n, timeout):
+    """CPU seconds of the msolve program alone (``-P 1``, one thread) and its root count, or None."""
+    import resource
+
+    from symnum.polys import msolve
+
+    exe = msolve.executable()
+    if exe is None:
+        return None
+    text = subprocess.run(
+        [sys.executable, "-c", MSOLVE_WRITER, name, str(n)], capture_output=True, text=True, check=True
+    ).stdout
+    with __import__("tempfile").TemporaryDirectory() as tmp:
+        src, dst = Path(tmp) / "in.ms", Path(tmp) / "out.ms"
+        src.write_text(text)
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        start = time.perf_counter()
+        try:
+            subprocess.run([exe, "-f", src, "-o", dst, "-P", "1", "-t", "1"], timeout=timeout, check=True)
+        except subprocess.TimeoutExpired:
+            return {"error": f"did not finish in {timeout:g} s", "cpu": None}
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
+        out = msolve.parse_output(dst.read_text())
+    info = {"cpu": cpu, "wall": time.perf_counter() - start}
+    try:
+        degree, w, _, _ = msolve.parametrization(out, len(text.splitlines()[0].split(",")))
+        info["roots"], info["degree"] = w.degree(), degree
+    except Exception as exc:  # noqa: BLE001 - the benchmark reports msolve's verdict, whatever it is
+        info["error"] = type(exc).__name__
+    return info
+
+
+def _cell(r, ref=None):
+    if r is None:
+        return f"{'(no msolve)':>22}"
+    if r.get("cpu") is None or "error" in r and r.get("roots") is None:
+        return f"{r.get('error', '?')[:22]:>22}"
+    star = "*" if r.get("delegated") else " "
+    roots = f"{r.get('roots', 0)}" + (f"/{r['certified']}" if "certified" in r else "")
+    ratio = f" {r['cpu'] / ref:5.1f}x" if ref else "       "
+    return f"{r['cpu']:7.2f}{star}{roots:>8}{ratio}"
+
+
+def bench_families(timeout, only=None):
+    """One run per system and route; returns {label: {route: result}}."""
+    print(
+        f"Families (one run each, own process, deadline {timeout:g} s). Cells: CPU s, roots[/certified], "
+        "ratio to msolve's CPU; * = auto delegated to msolve"
+    )
+    routes = ["auto", "groebner", "macaulay", "sympy"]
+    print(f"{'system':22} {'msolve -P 1':>15}" + "".join(f"{r:>23}" for r in routes))
+    table = {}
+    for name, n in FAMILIES:
+        label = f"{name}-{n}" if name != "hard" else n
+        if only and label not in only:
+            continue
+        ms = _msolve_run(name, n, timeout)
+        row = {"msolve": ms}
+        for route in routes:
+            row[route] = _family_run(name, n, route, timeout)
+        ref = ms["cpu"] if ms and ms.get("cpu") and "error" not in ms else None
+        ms_txt = (
+            "(no msolve)"
+            if ms is None
+            else (f"{ms['cpu']:6.2f}{ms.get('roots', ''):>8}" if "error" not in ms else ms["error"][:15])
+        )
+        print(f"{label:22} {ms_txt:>15}" + "".join(f"{_cell(row[r], ref):>23}" for r in routes), flush=True)
+        table[label] = row
+    _family_targets(table, timeout)
+    return table
+
+
+def _family_targets(table, timeout):
+    print("\nTargets")
+    for label in sorted(TARGETS & set(table)):
+        row = table[label]
+        ms, auto, grob = row["msolve"], row["auto"], row["groebner"]
+        if ms and auto.get("cpu") and "error" not in auto and ms.get("cpu"):
+            ratio = auto["cpu"] / ms["cpu"]
+            how = "delegated to msolve" if auto.get("delegated") else f"route {auto.get('route')}"
+            verdict = "met" if ratio <= 3 else "NOT met"
+            print(f"  {label}: auto within 3x of msolve: {verdict} ({ratio:.1f}x, {how})")
+        else:
+            print(f"  {label}: auto within 3x of msolve: no ratio ({auto.get('error', 'no msolve')})")
+        done = "error" not in grob and grob.get("certified") == grob.get("dimension")
+        print(
+            f"  {label}: groebner complete within {timeout:g} s: {'met' if done else 'NOT met'} "
+            f"({grob.get('roots', grob.get('error'))} roots, {grob.get('cpu') or 0:.1f} s)"
+        )
+    for label, row in table.items():
+        sy, auto = row["sympy"], row["auto"]
+        if sy.get("cpu") is None or "error" in sy or "error" in auto:
+            continue
+        ratio = sy["cpu"] / auto["cpu"]
+        fewer = auto["roots"] < sy["roots"]
+        print(
+            f"  {label}: vs SymPy: {'FEWER roots' if fewer else 'no fewer roots'} ({auto['roots']} vs "
+            f"{sy['roots']}), {'met' if ratio >= 10 else 'NOT met'} >= 10x ({ratio:.1f}x)"
+        )
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5, help="repeats (instance seeds for Table 1.1)")
     parser.add_argument("--batch", type=int, default=10**5, help="template batch size")
     parser.add_argument("--sympy-timeout", type=float, default=120.0, help="deadline of the SymPy route (s)")
+    parser.add_argument("--families", action="store_true", help="the issue-16 families table only")
+    parser.add_argument("--timeout", type=float, default=60.0, help="deadline per run in --families (s)")
+    parser.add_argument("--only", default="", help="comma-separated labels for --families (katsura-7,...)")
     args = parser.parse_args(argv)
+    if args.families:
+        only = {s for s in args.only.split(",") if s}
+        bench_families(args.timeout, only or None)
+        return
     print(
         f"BLAS threads: OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}; "
         f"python {sys.version.split()[0]}"
