@@ -56,6 +56,7 @@ ROTATIONS_FULL = [
     "tests/rotations/test_decompose.py::test_exact_rotations_reconstruct_full",
     "tests/rotations/test_issue20_findings.py::test_default_ga_exact_on_uniform_and_clustered_angles_full",
     "tests/rotations/test_invariant_baseline.py::test_adversarial_kinds_high_dimensions",
+    "tests/rotations/test_logexp.py::test_exact_log_exp_roundtrip[6",  # exact 6-D: a minute each; 4-D runs
 ]
 POLYS_FLOAT = ("_core", "_linalg", "resultants", "quotient", "solve", "iterative", "template", "systems")
 GROUPS = {
