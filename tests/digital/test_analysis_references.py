@@ -29,6 +29,8 @@ def test_reference_arguments_are_named():
         analysis.exact_ellipse(2, 0.5, [0.0])
     with pytest.raises(TypeError, match=r"^R: the float 1\.0 is not exact"):
         analysis.real_circle(1.0, 10, 1)
+    with pytest.raises(TypeError, match=r"^R: the float 2\.0 is not exact"):
+        analysis.error_bound(2.0, 20, 30)
     with pytest.raises(ValueError, match=r"^beta must be a positive integer, got 0$"):
         analysis.real_circle(1, 0, 1)
     with pytest.raises(ValueError, match=r"^scheme must be 'euler' or 'heun', got 'rk4'$"):
@@ -121,4 +123,6 @@ def test_sweep_task_splits_the_radii_and_defaults_to_the_automatic_method():
     for key in ("radii", "pixel_steps", "broken", "open", "violations", "covered"):
         assert whole[key] == parts[0][key] + parts[1][key]
     assert whole["radii"] == 30
+    steps = sweep.run_scale("heun", 3, [1])["steps"]  # one turn, ⌊2πβ⌋ + 1 steps at β = 8
+    assert steps == analysis.one_turn(8) + 1 and whole["pixel_steps"] == 30 * steps
     assert sweep.sweep_task("heun", 3, 0) == {"radii": 0}
