@@ -298,3 +298,25 @@ def test_auto_delegates_large_systems_to_msolve_and_can_be_switched_off(monkeypa
     assert not msolve.available()
     own = polys.solve_system(system, gens, rng=0)
     assert own.method == "groebner" and "delegated" not in own.info and len(own) == 64
+
+
+def test_multiplication_matrices_are_the_normal_forms():
+    """Each column of M_{x_i} is NF_G(x_i b_j) (the fraction-free reduction with a marker variable
+    against FLINT's division), and the matrices commute (they represent one commutative algebra)."""
+    from fractions import Fraction
+
+    from symnum.polys.groebner import normal_form
+
+    system, gens = systems.katsura(3)
+    t = _core.terms(system, gens)
+    ring, basis, leads = gbsolve.exact_basis(t, len(gens))
+    normal, mats = gbsolve.multiplication_matrices(ring, basis, leads)
+    for i, g in enumerate(ring.gens):
+        for j, b in enumerate(normal):
+            nf = normal_form(ring.from_dict({b: 1}) * g, basis).raw.to_dict()
+            want = {normal.index(tuple(m)): Fraction(int(c.p), int(c.q)) for m, c in nf.items()}
+            assert mats[i][j] == want
+    dense = [gbsolve._fmpq_mat(m) for m in mats]
+    for a in dense:
+        for b in dense:
+            assert a * b == b * a
