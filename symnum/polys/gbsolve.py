@@ -212,8 +212,36 @@ def modular_dimension(t, n, primes=2, seed=None, budget=None):
 def exact_basis(t, n, budget=None):
     """The reduced grevlex Gröbner basis over ℚ of the term dicts, and its leading monomials."""
     ring, polys = exact_ring(t, n)
-    basis = groebner(polys, deadline=budget, method="flint-first")
+    try:
+        basis = groebner(polys, deadline=_FirstTry(FIRST_TRY, budget))
+    except _FirstTry.Spent:
+        # FLINT's Buchberger next (within limits), then this loop without the cap
+        basis = groebner(polys, deadline=budget, method="flint-first")
     return ring, basis, leading_monomials(basis)
+
+
+#: CPU seconds for this package's Buchberger loop before FLINT's is tried (measured: katsura-7 1.5 s
+#: here, 6.7 s in FLINT's before it gives up; reimer-5 over 200 s here, 0.15 s in FLINT's)
+FIRST_TRY = 3.0
+
+
+class _FirstTry:
+    """A deadline that stops the first attempt after `seconds` (and honours the caller's budget)."""
+
+    class Spent(Exception):
+        pass
+
+    def __init__(self, seconds, budget=None):
+        self.start, self.seconds, self.budget, self.calls = time.process_time(), seconds, budget, 0
+
+    def check(self):
+        self.calls += 1
+        if self.calls % 8:  # the clock costs about 1 ms a reading here: every 8th call
+            return
+        if self.budget is not None:
+            self.budget.check()
+        if time.process_time() - self.start >= self.seconds:
+            raise self.Spent
 
 
 def decide(t, n, budget=None, what="the system", names=None):
@@ -370,6 +398,28 @@ def _fmpq_mat(cols):
     return mat
 
 
+def _nmod_combined(mats, c, p):
+    """Σ c_i M_i reduced modulo p (None when a denominator vanishes mod p)."""
+    delta = len(mats[0])
+    mat = flint.nmod_mat(delta, delta, p)
+    inverse = {}
+    for j in range(delta):
+        acc = {}
+        for ci, m in zip(c, mats, strict=True):
+            if not ci:
+                continue
+            for i, v in m[j].items():
+                den = v.denominator
+                if den not in inverse:
+                    if den % p == 0:
+                        return None
+                    inverse[den] = pow(den, -1, p)
+                acc[i] = (acc.get(i, 0) + ci * v.numerator * inverse[den]) % p
+        for i, v in acc.items():
+            mat[i, j] = v
+    return mat
+
+
 def _nmod_mat(cols, p):
     delta = len(cols)
     mat = flint.nmod_mat(delta, delta, p)
@@ -395,14 +445,13 @@ def multiplicity_structure(mats, rng=None, tries=3):
     best = None
     for _ in range(tries):
         c = [int(v) for v in rng.integers(-99, 100, n)]
-        cols = _combine(mats, c)
-        mod = _nmod_mat(cols, random_prime(random.Random(int(rng.integers(2**31)))))
+        mod = _nmod_combined(mats, c, random_prime(random.Random(int(rng.integers(2**31)))))
         if mod is None:  # a denominator divisible by the prime
             continue
         chi = mod.charpoly()
         if chi.gcd(chi.derivative()).degree() == 0:
             return c, None
-        exact = _fmpq_mat(cols).charpoly()
+        exact = _fmpq_mat(_combine(mats, c)).charpoly()
         num = exact.numer()
         _, factors = num.factor_squarefree()
         degrees = sorted((f.degree(), int(m)) for f, m in factors)
