@@ -77,3 +77,14 @@ def test_order_plot_marks_the_measured_points_on_log_axes(ax):
     assert ax.get_xscale() == ax.get_yscale() == "log"
     assert ax.get_legend_handles_labels()[1] == [f"Euler: order {study['order']:.2f}"]
     assert all(g.get_visible() for g in ax.xaxis.get_gridlines())
+
+
+def test_each_pixel_is_the_unit_square_around_its_centre(ax):
+    points = np.array([[0, 5], [-1, 5], [-2, 4], [-2, 4]])  # a repeated pixel is drawn once
+    render.plot_pixels(ax, points, region=(5, 5))
+    pixels = next(c for c in ax.collections if isinstance(c, PatchCollection))
+    squares = sorted(
+        (tuple(path.vertices.min(axis=0)), tuple(path.vertices.max(axis=0))) for path in pixels.get_paths()
+    )
+    expected = sorted(((x - 0.5, y - 0.5), (x + 0.5, y + 0.5)) for x, y in {(0, 5), (-1, 5), (-2, 4)})
+    assert np.allclose(squares, expected)
