@@ -209,6 +209,34 @@ def modular_dimension(t, n, primes=2, seed=None, budget=None):
     }
 
 
+def modular_verdict(polys, gens, exc, primes=3):
+    """The error to raise when the basis over ℚ ran out of budget: the modular answer, with its bound.
+
+    Over `primes` random primes (:func:`modular_dimension`): positive dimension → PositiveDimensionalError,
+    the unit ideal → InconsistentSystemError, both saying they are modular and giving the probability
+    bound; zero-dimensional → the SolverBudgetError `exc`, with the modular degree added.
+    """
+    from .solve import InconsistentSystemError, PositiveDimensionalError, SolverBudgetError
+
+    t = _core.terms(polys, gens)
+    try:
+        info = modular_dimension(t, len(gens), primes=primes)
+    except (NotExact, SolverBudgetError):
+        return exc
+    if not info["agree"]:
+        return SolverBudgetError(f"{exc}; the primes tried disagree on the leading monomials")
+    if info["dimension"] > 0:
+        return PositiveDimensionalError(
+            f"the solution set is positive-dimensional, of dimension {info['dimension']}, {info['bound']} "
+            f"(the basis over ℚ did not finish: {exc})"
+        )
+    if info["dimension"] < 0:
+        return InconsistentSystemError(f"the system has no root: its basis is {{1}}, {info['bound']} ({exc})")
+    return SolverBudgetError(
+        f"{exc}; modulo {len(info['primes'])} primes it is zero-dimensional of degree {info['degree']}"
+    )
+
+
 def exact_basis(t, n, budget=None):
     """The reduced grevlex Gröbner basis over ℚ of the term dicts, and its leading monomials."""
     ring, polys = exact_ring(t, n)

@@ -1029,7 +1029,10 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget)
                 "the Gröbner route needs real rational (or float) coefficients; this system has complex "
                 "ones" + (f" ({why})" if why else "")
             )
-        q = gbsolve.groebner_quotient(balanced, rgens, gbsolve.Budget(budget))
+        try:
+            q = gbsolve.groebner_quotient(balanced, rgens, gbsolve.Budget(budget))
+        except SolverBudgetError as exc:
+            raise gbsolve.modular_verdict(balanced, rgens, exc) from None
         out = _solve_from_quotient(q, *args)
         if why:
             out.info["fallback"] = why

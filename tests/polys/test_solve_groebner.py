@@ -320,3 +320,14 @@ def test_multiplication_matrices_are_the_normal_forms():
     for a in dense:
         for b in dense:
             assert a * b == b * a
+
+
+def test_budget_exhausted_gives_the_modular_verdict_with_its_bound():
+    system, gens = systems.cyclic(4)
+    with pytest.raises(
+        polys.PositiveDimensionalError, match=r"dimension 1, decided over 3 random primes.*\(U"
+    ):
+        polys.solve_system(system, gens, method="groebner", budget=0.0)
+    system, gens = systems.katsura(3)
+    with pytest.raises(polys.SolverBudgetError, match="zero-dimensional of degree 8"):
+        polys.solve_system(system, gens, method="groebner", budget=0.0)
