@@ -114,7 +114,10 @@ def mutated_files(spec):
 def configure(group):
     """Write the group's [mutmut] section into setup.cfg (the clone's copy)."""
     spec = GROUPS[group]
-    lines = ["[mutmut]", "source_paths = symnum", "also_copy =", "    papers/", "    .ci/", "only_mutate ="]
+    # tests/ in also_copy: mutmut copies a file into mutants/ only once, also_copy every run (a --rerun
+    # after new tests must run them)
+    lines = ["[mutmut]", "source_paths = symnum", "also_copy =", "    papers/", "    .ci/", "    tests/"]
+    lines += ["only_mutate ="]
     lines += [f"    {g}" for g in spec["mutate"]]
     lines += ["do_not_mutate ="] + [f"    {g}" for g in spec["skip"]]
     # one profile for every run: hypothesis's 200 examples from a fixed seed (--runslow would pick 5000)
@@ -320,6 +323,8 @@ def run_group(group, children, rerun=False, sample=None):
     if rerun:
         if sample and not SAMPLE.exists():  # sample a full run's mutants (its test map is kept)
             draw_sample(results(GROUPS[group]), sample)
+        else:  # the tests may have changed since: a new test map, so that new tests reach the mutants
+            Path("mutants/mutmut-stats.json").unlink(missing_ok=True)
         by_file = results(GROUPS[group])
         names = [k for codes in by_file.values() for k, c in codes.items() if c in NOT_KILLED]
         if not names:
