@@ -145,3 +145,15 @@ def test_positive_int_refuses_bools_and_non_integers_with_the_name():
         positive_int("3", "steps")
     with pytest.raises(ValueError, match=r"^steps must be a positive integer, got 0$"):
         positive_int(0, "steps")
+
+
+def test_guarded_floor_refuses_values_just_below_an_integer_too():
+    """ω x within 10⁻³⁰ below 10³⁰ cannot be floored safely, like 10⁻³⁰ above it (test_digital_core)."""
+    with pytest.raises(ValueError, match=r"^psi: omega\*x = .* is too close to an integer to floor safely$"):
+        psi(10**30, lambda: 1 - mpmath.mpf(10) ** -60)
+
+
+def test_guarded_floor_accepts_a_value_clearly_away_from_an_integer():
+    """The guard is 10^(−dps/2) = 10⁻²⁰ at the first precision (40 digits): 1 + 10⁻¹⁷ floors to 1."""
+    assert psi(1, lambda: 1 + mpmath.mpf(10) ** -17) == 1
+    assert psi(1, lambda: 2 - mpmath.mpf(10) ** -17) == 1
