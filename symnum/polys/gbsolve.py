@@ -248,8 +248,8 @@ def exact_basis(t, n, budget=None):
     return ring, basis, leading_monomials(basis)
 
 
-#: CPU seconds for this package's Buchberger loop before FLINT's is tried (measured: katsura-7 1.5 s
-#: here, 6.7 s in FLINT's before it gives up; reimer-5 over 200 s here, 0.15 s in FLINT's)
+#: seconds for this package's Buchberger loop before FLINT's is tried (measured: katsura-7 1.5 s here,
+#: 6.7 s in FLINT's before it gives up; reimer-5 over 200 s here, 0.15 s in FLINT's)
 FIRST_TRY = 3.0
 
 
@@ -260,15 +260,15 @@ class _FirstTry:
         pass
 
     def __init__(self, seconds, budget=None):
-        self.start, self.seconds, self.budget, self.calls = time.process_time(), seconds, budget, 0
+        # the monotonic clock: process_time costs ≈ 1 ms a reading on a loaded machine, and one slow
+        # reduction between two readings must not carry the first try far past its cap (reimer-5)
+        self.start, self.seconds, self.budget, self.calls = time.monotonic(), seconds, budget, 0
 
     def check(self):
         self.calls += 1
-        if self.calls % 8:  # the clock costs about 1 ms a reading here: every 8th call
-            return
-        if self.budget is not None:
+        if self.budget is not None and self.calls % 8 == 0:
             self.budget.check()
-        if time.process_time() - self.start >= self.seconds:
+        if time.monotonic() - self.start >= self.seconds:
             raise self.Spent
 
 
