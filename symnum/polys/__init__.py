@@ -7,6 +7,12 @@ over-determined, Prop. 9) → :mod:`.solve` (eigenvectors of Mᵀ, Algs. 1–2, 
 :mod:`.iterative` (power / inverse power, Algs. 3–4) → :mod:`.template` (a solver compiled once for a
 parametric family, run on batches). :mod:`.systems` holds the benchmark systems.
 
+Beside the thesis's matrices, the exact engine (:mod:`.ring`, :mod:`.groebner`) gives :mod:`.gbsolve`:
+the dimension decided from a reduced Gröbner basis over ℚ, and the multiplication matrices from its normal
+forms (``solve_system(..., method="groebner")``, which ``auto`` uses beyond small systems); every root of
+every route is certified by the Krawczyk test in ball arithmetic (:mod:`.certify`); :mod:`.msolve` runs the
+msolve program when it is installed (optional, ``method="msolve"``).
+
 Examples
 --------
 >>> import sympy as sp

@@ -912,8 +912,8 @@ def quotient(polys, gens, method="auto"):
 
 METHODS = ("auto", "macaulay", "nullspace", "groebner", "msolve")
 #: `auto` takes the thesis's Macaulay route when the square Macaulay matrix has at most this many rows
-#: (measured with benchmarks/polys.py: at katsura-5's 462 the two routes are even; beyond, the Gröbner
-#: route wins: katsura-6 1716 rows, Macaulay 1.9 s against 0.3 s)
+#: (measured with benchmarks/polys.py --families, CPU s: at katsura-5's 462 rows the two routes are even,
+#: 0.16 and 0.14; beyond, the Gröbner route wins: katsura-6, 1716 rows, Macaulay 2.7 s against 0.8 s)
 AUTO_MACAULAY_SIZE = 500
 
 
