@@ -25,6 +25,7 @@ Examples
 
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -96,32 +97,34 @@ def write_input(t, n):
     return ",".join(names) + "\n0\n" + ",\n".join(lines) + "\n"
 
 
+_TOKEN = re.compile(r"\s*(?:(\[|\]|,|/|\^|:)|'([^']*)'|(-?\d+))")
+
+
 def _tokens(text):
-    i, n = 0, len(text)
-    while i < n:
-        ch = text[i]
-        if ch in " \n\t\r:":
-            i += 1
-        elif ch in "[],/^":
-            yield ch
-            i += 1
-        elif ch == "'":
-            j = text.index("'", i + 1)
-            yield ("name", text[i + 1 : j])
-            i = j + 1
-        elif ch == "-" or ch.isdigit():
-            j = i + 1
-            while j < n and text[j].isdigit():
-                j += 1
-            yield int(text[i:j])
-            i = j
+    """Brackets, commas, ``/``, ``^``, quoted names and integers; anything else is an error."""
+    pos, n = 0, len(text)
+    out = []
+    while pos < n:
+        m = _TOKEN.match(text, pos)
+        if m is None or m.end() == pos:
+            if text[pos:].strip() == "":
+                break
+            raise MsolveError(f"unexpected character {text[pos]!r} at offset {pos} of msolve's output")
+        punct, name, number = m.groups()
+        if punct is not None:
+            if punct != ":":
+                out.append(punct)
+        elif name is not None:
+            out.append(("name", name))
         else:
-            raise MsolveError(f"unexpected character {ch!r} at offset {i} of msolve's output")
+            out.append(int(number))
+        pos = m.end()
+    return out
 
 
 def parse_output(text):
     """msolve's output as nested lists of int, Fraction (``a / 2^k``) and str; no evaluation of text."""
-    toks = list(_tokens(text))
+    toks = _tokens(text)
     pos = 0
 
     def value():
@@ -218,13 +221,14 @@ def roots(out, n):
     """Complex roots (k, n) of the parametrization, from certified balls of the roots of w.
 
     The parametrization's coefficients have hundreds of digits and cancel at the roots: the working
-    precision starts at their bit size and doubles until every coordinate's ball is accurate to 53 bits.
+    precision doubles until every coordinate's ball is accurate to 53 bits relative to the root's size.
     """
     degree, w, dw, per = parametrization(out, n)
     if w.degree() < 1:
         raise MsolveError("msolve's eliminating polynomial is constant")
-    bits = max([_bits(w)] + [_bits(p[0]) for p in per if p != "t"])
-    prec = 64 + bits
+    # measured (katsura-7, noon-5, cyclic-6, reimer-5, eco-7: 256–512 bits suffice, and FLINT's root
+    # isolation costs about the same at 64 and 512 bits): start at 512, double when a ball is too wide
+    prec = 512
     old = flint.ctx.prec
     try:
         for _ in range(6):
@@ -236,10 +240,6 @@ def roots(out, n):
     finally:
         flint.ctx.prec = old
     raise MsolveError(f"the roots of msolve's parametrization were not resolved at {prec // 2} bits")
-
-
-def _bits(p):
-    return max((abs(int(c)).bit_length() for c in p.coeffs()), default=0)
 
 
 def _evaluate(w, dw, per):

@@ -1006,10 +1006,23 @@ def solve_system(
     return out.real_roots() if real else out
 
 
-def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget):
+def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget, why=None):
     from . import gbsolve
     from .quotient import SingularBlockError
 
+    if method == "auto" and len(t) >= len(gens) and _macaulay_size(t, gens) > AUTO_MACAULAY_SIZE:
+        from . import msolve
+
+        if msolve.available() and _is_exact(t, gens):  # before the SymPy work below, which msolve skips
+            return _delegate(
+                t,
+                gens,
+                polish,
+                tol,
+                lambda why=None: _solve_matrices(
+                    t, gens, "groebner-auto", rng, polish, dps, tol, linear_form, budget, why
+                ),
+            )
     exprs = [sum(_core_expr(p, gens)) for p in t]
     reduced, rgens, subs = _eliminate_linear(exprs, gens)
     if not rgens:
@@ -1040,6 +1053,8 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget)
 
     if method == "groebner":
         return by_groebner()
+    if method == "groebner-auto":  # auto's fallback from msolve
+        return by_groebner(why)
     if len(reduced) < len(rgens):  # under-determined: empty or of dimension ≥ n − m; the basis decides
         if exact:
             return by_groebner()
@@ -1048,7 +1063,7 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget)
             "is empty or of positive dimension, and only the Gröbner route (rational coefficients) decides"
         )
     if method == "auto" and exact and _macaulay_size(balanced, rgens) > AUTO_MACAULAY_SIZE:
-        return _delegate(t, gens, polish, tol, by_groebner)
+        return by_groebner()
     try:
         q = quotient(balanced, rgens, method=method)
         out = _solve_from_quotient(q, *args)
