@@ -131,6 +131,52 @@ def hilbert_dimension(leads, n):
     return 0
 
 
+def hilbert_degree(leads, n, dim, limit=20000):
+    """Degree of the top-dimensional part of V(I) (with multiplicities), or None when not cheap.
+
+    For a degree order the affine Hilbert function HF(s) = #{standard monomials of degree ≤ s} is a
+    polynomial of degree `dim` with leading coefficient deg / dim! for s ≥ the degree of the lcm of the
+    leading monomials (a bound on the regularity of a monomial ideal); the `dim`-th difference there is the
+    degree. None when more than `limit` monomials would have to be counted.
+
+    Examples
+    --------
+    >>> hilbert_degree([(2, 0, 0), (1, 1, 0)], 3, 2)  # x² = xy = 0: the plane x = 0, once
+    1
+    >>> hilbert_degree([(0, 2, 1)], 3, 2)  # y²z = 0: the planes y = 0 (twice) and z = 0
+    3
+    """
+    from math import comb
+
+    top = sum(max((m[i] for m in leads), default=0) for i in range(n))
+    if comb(top + dim + n, n) > limit:
+        return None
+    counts = _standard_counts(leads, n, top + dim)
+    values = [counts[s] for s in range(top, top + dim + 1)]
+    for _ in range(dim):
+        values = [b - a for a, b in zip(values, values[1:], strict=False)]
+    return int(values[0])
+
+
+def _standard_counts(leads, n, cap):
+    """Cumulative numbers of standard monomials of degree ≤ s, s = 0..cap."""
+    leads = np.array(leads, dtype=np.int64).reshape(-1, n)
+    level = {tuple([0] * n)}
+    per = [1]
+    for _ in range(cap):
+        nxt = set()
+        for m in level:
+            for i in range(n):
+                e = list(m)
+                e[i] += 1
+                e = tuple(e)
+                if e not in nxt and not np.any(np.all(leads <= np.array(e), axis=1)):
+                    nxt.add(e)
+        per.append(len(nxt))
+        level = nxt
+    return np.cumsum(per).tolist()
+
+
 def normal_set(leads, n):
     """The standard monomials (not divisible by a leading monomial), in increasing grevlex; finite leads only.
 
@@ -287,9 +333,10 @@ def decide(t, n, budget=None, what="the system", names=None):
             f"{what} has no root: its reduced Gröbner basis over ℚ is {{1}} (1 lies in the ideal)"
         )
     if dim > 0:
+        degree = hilbert_degree(leads, n, dim)
         raise PositiveDimensionalError(
             f"{what} has infinitely many roots: its solution set is positive-dimensional, of dimension "
-            f"{dim} (the Hilbert dimension "
+            f"{dim}" + (f" and degree {degree}" if degree is not None else "") + " (the Hilbert dimension "
             f"of the reduced Gröbner basis over ℚ, leading monomials {_format_leads(leads, names or n)})"
         )
     return ring, basis, leads

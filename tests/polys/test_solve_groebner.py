@@ -124,7 +124,7 @@ def test_two_double_roots_of_example1_are_exact():
 def test_line_of_roots_plus_isolated_points_is_positive_dimensional():
     """The line (1, y, 0) plus the points (0, 0, 0) and (0, 2, 0); then the line x = 0 plus two points."""
     system = [X * (X - 1), (X - 1) * Y * (Y - 2), X * Z, (X - 1) * Z]
-    with pytest.raises(polys.PositiveDimensionalError, match="dimension 1"):
+    with pytest.raises(polys.PositiveDimensionalError, match="dimension 1 and degree 1"):
         polys.solve_system(system, [X, Y, Z])
     line = [X * (X - 1), X * (Y - 2) * (Y - 3)]  # x = 0 (a line) and (1, 2), (1, 3)
     for method in ("auto", "groebner", "nullspace"):
@@ -137,13 +137,16 @@ def test_line_of_roots_plus_isolated_points_is_positive_dimensional():
 
 def test_cyclic4_names_its_dimension():
     system, gens = systems.cyclic(4)
-    with pytest.raises(polys.PositiveDimensionalError, match="dimension 1"):
+    # two conics (Backelin–Fröberg): dimension 1, degree 4
+    with pytest.raises(polys.PositiveDimensionalError, match="dimension 1 and degree 4"):
         polys.solve_system(system, gens, method="groebner")
 
 
 def test_underdetermined_is_decided_not_assumed():
-    with pytest.raises(polys.PositiveDimensionalError, match="dimension 1"):
+    with pytest.raises(polys.PositiveDimensionalError, match="dimension 1 and degree 2"):  # a circle
         polys.solve_system([X**2 + Y**2 - 1], [X, Y])
+    with pytest.raises(polys.PositiveDimensionalError, match="dimension 1 and degree 3"):  # three lines
+        polys.solve_system([X * Y * Z, X + Y + Z - 1], [X, Y, Z])
     # fewer equations than unknowns and no root: inconsistent, not "positive-dimensional"
     with pytest.raises(polys.InconsistentSystemError, match=r"\{1\}"):
         polys.solve_system([X * Y - 1, X * Y - 2], [X, Y, Z])
