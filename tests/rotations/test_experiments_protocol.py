@@ -1,0 +1,53 @@
+"""The protocol of the rotation experiments (Richard 2011 ch. 3, Fig. 3.1–3.3; spec §9.1–9.2): the error
+criteria are one value per rotation of a batch, the uniform noise model is centred, a cell is a function of
+its seed, and the adversarial kinds are the documented ones."""
+
+import numpy as np
+
+from symnum.rotations.experiments import add_noise, criterion_1, criterion_2, fig_3_3_task
+from symnum.rotations.generate import adversarial_rotations
+
+
+class _Reconstructed:
+    def __init__(self, e):
+        self.e = e
+
+    def reconstruct(self):
+        return self.e
+
+
+def test_criteria_1_and_2_are_per_rotation():
+    """Criterion 1 is ‖A_k − E_k‖_F and criterion 2 the mean of ‖(A_k − E_k) v‖ over the columns v, one
+    value per rotation k of the batch (spec §9.2), not one over the whole batch."""
+    rng = np.random.default_rng(2)
+    a = rng.standard_normal((5, 4, 4))
+    e = a + rng.standard_normal((5, 4, 4)) * np.arange(1, 6)[:, None, None]
+    vectors = rng.standard_normal((4, 7))
+    c1 = criterion_1(a, _Reconstructed(e))
+    c2 = criterion_2(a, _Reconstructed(e), vectors)
+    assert c1.shape == c2.shape == (5,)
+    for k in range(5):
+        assert np.isclose(c1[k], np.linalg.norm(a[k] - e[k]))
+        assert np.isclose(c2[k], np.mean([np.linalg.norm((a[k] - e[k]) @ v) for v in vectors.T]))
+
+
+def test_uniform_noise_is_centred_and_bounded_by_the_step():
+    a = np.zeros((2000, 3, 3))
+    d = add_noise(a, 2, np.random.default_rng(0), model="uniform") - a
+    assert np.abs(d).max() <= 0.01
+    assert d.min() < -0.009 and d.max() > 0.009 and abs(d.mean()) < 5e-4
+
+
+def test_a_fig_3_3_cell_is_a_function_of_its_seed():
+    one = fig_3_3_task(np.random.default_rng(5), 4, 2, count=20, vectors=10)
+    two = fig_3_3_task(np.random.default_rng(5), 4, 2, count=20, vectors=10)
+    other = fig_3_3_task(np.random.default_rng(6), 4, 2, count=20, vectors=10)
+    assert one == two and one != other
+
+
+def test_adversarial_kinds_and_their_angles():
+    kinds = adversarial_rotations(6, 3, np.random.default_rng(0))
+    assert set(kinds) == {"equal", "isoclinic", "right_isoclinic", "close", "near_pi", "pi", "mixed"}
+    for r in kinds["close"]:
+        angles = np.sort(np.abs(np.angle(np.linalg.eigvals(r))))[::2]
+        assert np.ptp(angles) < 1e-6  # three angles within 1e-12 (seen through an eigensolver)
