@@ -1,5 +1,6 @@
 """A pytest plugin of the mutation job (.ci/mutation.py, loaded with ``-p mutation_plugin``): empty the
-in-memory caches of symnum's functions when a test session starts.
+in-memory caches of symnum's functions (``lru_cache`` and the module-level memo dicts of MEMO_DICTS) when a
+test session starts.
 
 mutmut runs each mutant in a process forked from one that has already collected (and, for its test map,
 run) the tests with the original code. A function memoised with ``functools.lru_cache`` (the symbolic
@@ -10,6 +11,9 @@ recomputation once per mutant (about a second for P3P's M_{x1}).
 
 import sys
 
+# Memo dicts at module level (filled on first use, like an lru_cache): emptied too.
+MEMO_DICTS = {"symnum.rotations.decompose": ("_BLOCKS",), "symnum.rotations.baselines": ("_DENSE",)}
+
 
 def _clear_symnum_caches():
     for name, module in list(sys.modules.items()):
@@ -19,6 +23,8 @@ def _clear_symnum_caches():
             clear = getattr(value, "cache_clear", None)
             if callable(clear):
                 clear()
+        for memo in MEMO_DICTS.get(name, ()):
+            getattr(module, memo).clear()
 
 
 def pytest_sessionstart(session):

@@ -51,3 +51,8 @@ def test_adversarial_kinds_and_their_angles():
     for r in kinds["close"]:
         angles = np.sort(np.abs(np.angle(np.linalg.eigvals(r))))[::2]
         assert np.ptp(angles) < 1e-6  # three angles within 1e-12 (seen through an eigensolver)
+    for r in kinds["mixed"]:  # a pair within 1e-12 of π beside an isoclinic pair
+        angles = np.sort(np.abs(np.angle(np.linalg.eigvals(r))))[::2]
+        assert abs(angles[-1] - np.pi) < 1e-6 and np.ptp(angles[:-1]) < 1e-6
+    for r in kinds["pi"]:
+        assert np.isclose(np.sort(np.abs(np.angle(np.linalg.eigvals(r))))[-1], np.pi)
