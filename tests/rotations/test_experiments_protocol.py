@@ -56,3 +56,16 @@ def test_adversarial_kinds_and_their_angles():
         assert abs(angles[-1] - np.pi) < 1e-6 and np.ptp(angles[:-1]) < 1e-6
     for r in kinds["pi"]:
         assert np.isclose(np.sort(np.abs(np.angle(np.linalg.eigvals(r))))[-1], np.pi)
+
+
+def test_random_rotations_in_given_planes_turn_them_by_the_given_angles():
+    """planes = the identity: the active rotation turns e1∧e2 by the first angle (e1 ↦ c e1 + s e2) and
+    e3∧e4 by the second, for every rotation of the batch."""
+    from symnum.rotations.generate import random_rotations
+
+    R = random_rotations(4, 3, np.random.default_rng(0), angles=[0.3, 1.1], planes=np.eye(4))
+    assert R.shape == (3, 4, 4)
+    block = lambda t: [[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]]  # noqa: E731
+    for r in R:
+        assert np.allclose(r[:2, :2], block(0.3)) and np.allclose(r[2:, 2:], block(1.1))
+        assert np.allclose(r[:2, 2:], 0) and np.allclose(r[2:, :2], 0)
