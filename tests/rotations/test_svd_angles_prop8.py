@@ -1,6 +1,7 @@
-"""Prop. 8 of Richard 2011 (the SVD route of Algorithm 4) and the reconstruction error of a decomposition: the singular values of Y − I come in pairs
+"""Prop. 8 of Richard 2011 (the SVD route of Algorithm 4): the singular values of Y − I come in pairs
 2 sin(θ_j / 2), so θ_j = 2 arcsin(s̄_j / 2) — checked on rotations with fewer planes than ⌊n/2⌋ (a fixed
-subspace of dimension > 1), where the pairs do not fill the spectrum, one at a time and batched."""
+subspace of dimension > 1), where the pairs do not fill the spectrum, one at a time and batched; and the
+reconstruction error of a decomposition, ‖M − Π R_{P_i}(θ_i)‖_F."""
 
 import numpy as np
 import pytest
