@@ -69,3 +69,10 @@ def test_random_rotations_in_given_planes_turn_them_by_the_given_angles():
     for r in R:
         assert np.allclose(r[:2, :2], block(0.3)) and np.allclose(r[2:, 2:], block(1.1))
         assert np.allclose(r[:2, 2:], 0) and np.allclose(r[2:, :2], 0)
+
+
+def test_haar_rotations_of_so_1_are_the_identity():
+    from symnum.rotations.generate import haar_rotations
+
+    R = haar_rotations(1, 3, np.random.default_rng(0))
+    assert R.shape == (3, 1, 1) and np.array_equal(R, np.ones((3, 1, 1)))
