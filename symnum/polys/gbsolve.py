@@ -18,7 +18,9 @@ here they come from a reduced Gröbner basis G of I (grevlex) on the exact engin
   (FLINT's ``complex_roots``) say which eigenvalues form an m-fold root (:func:`multiplicity_structure`).
 
 Over 𝔽ₚ the same basis costs less (no coefficient growth): :func:`modular_dimension` gives the dimension
-from several random 62-bit primes. A prime p is *unlucky* only if it divides one of finitely many nonzero
+from several random 62-bit primes, and :func:`modular_lift` lifts the reduced bases modulo primes to ℚ
+(Chinese remainders, rational reconstruction, then an exact check) when the loop over ℚ is slow
+(cyclic-6: 6 s instead of 36 s; :func:`exact_basis_how` says which way a basis was obtained). A prime p is *unlucky* only if it divides one of finitely many nonzero
 integers fixed by the input (the leading coefficients of the ℚ-basis and the denominators of its
 cofactors, Arnold 2003); for a good prime LT(I mod p) = LT(I). Primes are drawn uniformly from the
 ≈ 2.1·10¹⁶ primes in [2⁶¹, 2⁶²); if at most U of them are unlucky, k primes agreeing are all unlucky with
@@ -285,13 +287,125 @@ def modular_verdict(polys, gens, exc, primes=3):
 
 def exact_basis(t, n, budget=None):
     """The reduced grevlex Gröbner basis over ℚ of the term dicts, and its leading monomials."""
+    ring, basis, how = exact_basis_how(t, n, budget)
+    return ring, basis, leading_monomials(basis)
+
+
+def exact_basis_how(t, n, budget=None):
+    """``(ring, basis, how)``: the reduced basis over ℚ, and how it was obtained.
+
+    In order: this package's loop for :data:`FIRST_TRY` seconds; FLINT's Buchberger within its limits;
+    the basis lifted from bases modulo primes (:func:`modular_lift`, checked to be a Gröbner basis whose
+    ideal contains the system's); this package's loop uncapped. ``how`` is ``"exact"``, or for the lift
+    the statement of what is proven and what is probable.
+    """
+    from .groebner import FLINT_LIMITS, _arith, _flint_buchberger, _reduced
+
     ring, polys = exact_ring(t, n)
     try:
-        basis = groebner(polys, deadline=_FirstTry(FIRST_TRY, budget))
+        return ring, groebner(polys, deadline=_FirstTry(FIRST_TRY, budget)), "exact"
     except _FirstTry.Spent:
-        # FLINT's Buchberger next (within limits), then this loop without the cap
-        basis = groebner(polys, deadline=budget, method="flint-first")
-    return ring, basis, leading_monomials(basis)
+        pass
+    arith = _arith(ring, budget)
+    raw, finished = _flint_buchberger(
+        arith, [arith.to_raw(p) for p in polys if not p.is_zero()], FLINT_LIMITS
+    )
+    if finished:
+        return ring, [arith.from_raw(f) for f in _reduced(arith, raw, budget)], "exact"
+    lifted = modular_lift(ring, polys, t, n, budget)
+    if lifted is not None:
+        return (ring, *lifted)
+    return ring, groebner(polys, deadline=budget), "exact"
+
+
+def _ratrec(a, m):
+    """r/s ≡ a (mod m) with |r|, s ≤ √(m/2), or None (rational reconstruction, Wang 1981)."""
+    bound = math.isqrt(m // 2)
+    r0, r1, s0, s1 = m, a % m, 0, 1
+    while r1 > bound:
+        q = r0 // r1
+        r0, r1, s0, s1 = r1, r0 - q * r1, s1, s0 - q * s1
+    if s1 == 0 or abs(s1) > bound or math.gcd(r1, abs(s1)) != 1:
+        return None
+    return Fraction(r1, s1)
+
+
+def modular_lift(ring, polys, t, n, budget=None, max_primes=16, seed=0):
+    """The reduced basis over ℚ lifted from reduced bases over random 𝔽ₚ, or None.
+
+    Coefficients are combined by Chinese remaindering over the primes whose bases have the leading
+    monomials of the majority, and rationally reconstructed; the lift is taken when two successive
+    reconstructions agree, then checked exactly: every input reduces to 0 by it and it is a Gröbner basis
+    (Buchberger's criterion). Then its ideal K contains the system's ideal J: V(K) ⊆ V(J), so a
+    positive dimension of K is proven for J; K = J unless every prime used was unlucky (cyclic-6: a
+    basis with 37-bit coefficients, while the loop over ℚ takes 36 s through far larger ones).
+
+    Returns ``(basis, how)`` or None when the lift did not stabilise or failed its checks.
+    """
+    from .groebner import is_groebner, normal_form
+
+    rng = random.Random(seed)
+    groups = {}  # leading monomials → [modulus, {element: {monomial: residue}}, previous reconstruction]
+    for _ in range(max_primes):
+        if budget is not None:
+            budget.check()
+        p = random_prime(rng)
+        try:
+            _, mod = exact_ring(t, n, f"GF({p})")
+        except ZeroDivisionError:
+            continue
+        basis = groebner(mod, deadline=budget)
+        leads = tuple(leading_monomials(basis))
+        if leads == ((0,) * n,):
+            return None  # {1} modulo p: only the exact basis may say that the system has no root
+        group = groups.setdefault(leads, [1, [{} for _ in basis], None, []])
+        group[3].append(p)
+        _crt(group, basis, p)
+        best = max(groups.values(), key=lambda g: len(g[3]))
+        if best is not group:
+            continue
+        lifted = _reconstruct(group)
+        if lifted is None or lifted != group[2]:
+            group[2] = lifted
+            continue
+        candidate = [ring.from_dict(g) for g in lifted]
+        if all(normal_form(f, candidate).is_zero() for f in polys) and is_groebner(candidate, budget):
+            k = len(group[3])
+            how = (
+                f"a Gröbner basis over ℚ lifted from {k} random primes and checked (its ideal contains the "
+                f"system's); equal to the system's unless all {k} primes were unlucky, probability "
+                f"≤ (U / 2.1e16)^{k}"
+            )
+            return candidate, how
+        return None
+    return None
+
+
+def _crt(group, basis, p):
+    modulus, coeffs = group[0], group[1]
+    inv = pow(modulus, -1, p)
+    for acc, g in zip(coeffs, basis, strict=True):
+        terms = {tuple(m): int(c) for m, c in g.raw.to_dict().items()}
+        for m in set(acc) | set(terms):
+            a = acc.get(m, 0)
+            c = terms.get(m, 0)
+            acc[m] = a + modulus * ((c - a) * inv % p)
+    group[0] = modulus * p
+
+
+def _reconstruct(group):
+    modulus, coeffs = group[0], group[1]
+    out = []
+    for acc in coeffs:
+        g = {}
+        for m, a in acc.items():
+            q = _ratrec(a, modulus)
+            if q is None:
+                return None
+            if q:
+                g[m] = q
+        out.append(g)
+    return out
 
 
 #: seconds for this package's Buchberger loop before FLINT's is tried (measured: katsura-7 1.5 s here,
@@ -321,12 +435,15 @@ class _FirstTry:
 def decide(t, n, budget=None, what="the system", names=None):
     """Raise the exact error when the ideal is (1) or not zero-dimensional; return (ring, basis, leads).
 
-    The claims rest on the reduced Gröbner basis over ℚ (exact). Raises InconsistentSystemError,
-    PositiveDimensionalError (naming the dimension), SolverBudgetError when the budget ran out.
+    The claims rest on the reduced Gröbner basis over ℚ (exact), or on a basis lifted from primes
+    (:func:`modular_lift`): then a positive dimension is proven as a lower bound and the rest is
+    probable, as the message says. Raises InconsistentSystemError, PositiveDimensionalError (naming the
+    dimension), SolverBudgetError when the budget ran out. Returns ``(ring, basis, leads, how)``.
     """
     from .solve import InconsistentSystemError, PositiveDimensionalError
 
-    ring, basis, leads = exact_basis(t, n, budget)
+    ring, basis, how = exact_basis_how(t, n, budget)
+    leads = leading_monomials(basis)
     dim = hilbert_dimension(leads, n)
     if dim < 0:
         raise InconsistentSystemError(
@@ -334,12 +451,19 @@ def decide(t, n, budget=None, what="the system", names=None):
         )
     if dim > 0:
         degree = hilbert_degree(leads, n, dim)
+        if how != "exact":
+            raise PositiveDimensionalError(
+                f"{what} has infinitely many roots: its solution set is positive-dimensional, of dimension "
+                f"≥ {dim} (proven: {how}; of dimension {dim}"
+                + (f" and degree {degree}" if degree is not None else "")
+                + f" unless those primes were unlucky; leading monomials {_format_leads(leads, names or n)})"
+            )
         raise PositiveDimensionalError(
             f"{what} has infinitely many roots: its solution set is positive-dimensional, of dimension "
             f"{dim}" + (f" and degree {degree}" if degree is not None else "") + " (the Hilbert dimension "
             f"of the reduced Gröbner basis over ℚ, leading monomials {_format_leads(leads, names or n)})"
         )
-    return ring, basis, leads
+    return ring, basis, leads, how
 
 
 def _format_leads(leads, names, limit=6):
@@ -441,13 +565,13 @@ def groebner_quotient(t, gens, budget=None):
     gens = _core.as_gens(gens)
     t = _core.terms(t, gens)
     n = len(gens)
-    ring, basis, leads = decide(t, n, budget, names=gens)
+    ring, basis, leads, how = decide(t, n, budget, names=gens)
     normal, mats = multiplication_matrices(ring, basis, leads, budget)
     mult = [_float_matrix(cols) for cols in mats]
     unit = np.zeros(len(normal))
     unit[0] = 1.0  # the monomial 1 comes first in the normal set
     degree = max(sum(m) for m in leads)
-    info = {"groebner": len(basis), "exact": mats, "ring": ring}
+    info = {"groebner": len(basis), "exact": mats, "ring": ring, "basis": how}
     return Quotient(normal, mult, unit, "groebner", degree, info)
 
 

@@ -1047,6 +1047,7 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget,
         except SolverBudgetError as exc:
             raise gbsolve.modular_verdict(balanced, rgens, exc) from None
         out = _solve_from_quotient(q, *args)
+        out.info["basis"] = q.info["basis"]
         if why:
             out.info["fallback"] = why
         return out

@@ -334,3 +334,20 @@ def test_budget_exhausted_gives_the_modular_verdict_with_its_bound():
     system, gens = systems.katsura(3)
     with pytest.raises(polys.SolverBudgetError, match="zero-dimensional of degree 8"):
         polys.solve_system(system, gens, method="groebner", budget=0.0)
+
+
+def test_modular_lift_is_the_exact_basis():
+    """The basis lifted from primes (CRT + rational reconstruction, checked) equals the one over ℚ."""
+    from symnum.polys.groebner import groebner
+
+    for name, n in [("katsura", 4), ("cyclic", 5)]:
+        system, gens = family(name, n)
+        t = _core.terms(system, gens)
+        ring, eqs = gbsolve.exact_ring(t, len(gens))
+        basis, how = gbsolve.modular_lift(ring, eqs, t, len(gens))
+        assert basis == groebner(eqs) and "unlucky" in how
+    assert gbsolve._ratrec(3 * pow(7, -1, 10007) % 10007, 10007) == sp.Rational(3, 7)
+    # {1} modulo the primes: no lift, the exact basis decides
+    t = _core.terms([X * Y - 1, X * Y - 2], [X, Y])
+    ring, eqs = gbsolve.exact_ring(t, 2)
+    assert gbsolve.modular_lift(ring, eqs, t, 2) is None
