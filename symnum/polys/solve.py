@@ -1001,28 +1001,30 @@ def solve_system(
         from . import msolve
 
         out = msolve.solve(t, gens, polish=polish, tol=tol)
+    elif method == "auto" and dps is None and _wants_msolve(t, gens):
+
+        def fallback(why):
+            return _solve_matrices(t, gens, "groebner", rng, polish, dps, tol, linear_form, budget, why)
+
+        out = _delegate(t, gens, polish, tol, fallback)
     else:
         out = _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget)
     return out.real_roots() if real else out
+
+
+def _wants_msolve(t, gens):
+    """`auto` beyond the Macaulay size with msolve installed and real rational coefficients (decided on
+    the input as given, before the SymPy elimination and balancing that msolve does not need)."""
+    from . import msolve
+
+    big = len(t) >= len(gens) and _macaulay_size(t, gens) > AUTO_MACAULAY_SIZE
+    return big and msolve.available() and _is_exact(t, gens)
 
 
 def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget, why=None):
     from . import gbsolve
     from .quotient import SingularBlockError
 
-    if method == "auto" and len(t) >= len(gens) and _macaulay_size(t, gens) > AUTO_MACAULAY_SIZE:
-        from . import msolve
-
-        if msolve.available() and _is_exact(t, gens):  # before the SymPy work below, which msolve skips
-            return _delegate(
-                t,
-                gens,
-                polish,
-                tol,
-                lambda why=None: _solve_matrices(
-                    t, gens, "groebner-auto", rng, polish, dps, tol, linear_form, budget, why
-                ),
-            )
     exprs = [sum(_core_expr(p, gens)) for p in t]
     reduced, rgens, subs = _eliminate_linear(exprs, gens)
     if not rgens:
@@ -1053,8 +1055,6 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget,
         return out
 
     if method == "groebner":
-        return by_groebner()
-    if method == "groebner-auto":  # auto's fallback from msolve
         return by_groebner(why)
     if len(reduced) < len(rgens):  # under-determined: empty or of dimension ≥ n − m; the basis decides
         if exact:
@@ -1084,13 +1084,11 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget,
 
 
 def _delegate(t, gens, polish, tol, by_groebner):
-    """`auto` beyond the Macaulay size: msolve when it is installed (and not switched off by
-    ``SYMNUM_MSOLVE=off``), else the Gröbner route. msolve's dimension claims are modular: they are
-    confirmed by the exact basis; its failures fall back to the Gröbner route."""
+    """`auto` beyond the Macaulay size when msolve is installed (and not switched off by
+    ``SYMNUM_MSOLVE=off``). msolve's dimension claims are modular: they are confirmed by the exact basis;
+    its failures, multiple and uncertified roots go to the Gröbner route (``by_groebner(why)``)."""
     from . import msolve
 
-    if not msolve.available():
-        return by_groebner()
     try:
         out = msolve.solve(t, gens, polish=polish, tol=tol)
     except (PositiveDimensionalError, InconsistentSystemError, msolve.MsolveError, SolverBudgetError) as exc:
