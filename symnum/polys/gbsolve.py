@@ -20,11 +20,12 @@ here they come from a reduced Gröbner basis G of I (grevlex) on the exact engin
 Over 𝔽ₚ the same basis costs less (no coefficient growth): :func:`modular_dimension` gives the dimension
 from several random 62-bit primes, and :func:`modular_lift` lifts the reduced bases modulo primes to ℚ
 (Chinese remainders, rational reconstruction, then an exact check) when the loop over ℚ is slow
-(cyclic-6: 6 s instead of 36 s; :func:`exact_basis_how` says which way a basis was obtained). A prime p is *unlucky* only if it divides one of finitely many nonzero
-integers fixed by the input (the leading coefficients of the ℚ-basis and the denominators of its
-cofactors, Arnold 2003); for a good prime LT(I mod p) = LT(I). Primes are drawn uniformly from the
-≈ 2.1·10¹⁶ primes in [2⁶¹, 2⁶²); if at most U of them are unlucky, k primes agreeing are all unlucky with
-probability ≤ (U / 2.1·10¹⁶)^k. That bound is printed with every modular claim.
+(cyclic-6: 6 s instead of 36 s; :func:`exact_basis_how` says which way a basis was obtained).
+A prime p is *unlucky* only if it divides one of finitely many nonzero integers fixed by the input (the
+leading coefficients of the ℚ-basis and the denominators of its cofactors, Arnold 2003); for a good
+prime LT(I mod p) = LT(I). Primes are drawn uniformly from the ≈ 2.1·10¹⁶ primes in [2⁶¹, 2⁶²); if at
+most U of them are unlucky, k primes agreeing are all unlucky with probability ≤ (U / 2.1·10¹⁶)^k. That
+bound is printed with every modular claim.
 """
 
 import itertools
@@ -408,9 +409,9 @@ def _reconstruct(group):
     return out
 
 
-#: seconds for this package's Buchberger loop before FLINT's is tried (measured: katsura-7 1.5 s here,
-#: 6.7 s in FLINT's before it gives up; reimer-5 over 200 s here, 0.15 s in FLINT's)
-FIRST_TRY = 3.0
+#: CPU seconds for this package's Buchberger loop before FLINT's is tried (measured: katsura-7 1.5 s
+#: here, 6.7 s in FLINT's before it gives up; reimer-5 over 200 s here, 0.15 s in FLINT's)
+FIRST_TRY = 2.0
 
 
 class _FirstTry:
@@ -420,15 +421,15 @@ class _FirstTry:
         pass
 
     def __init__(self, seconds, budget=None):
-        # the monotonic clock: process_time costs ≈ 1 ms a reading on a loaded machine, and one slow
-        # reduction between two readings must not carry the first try far past its cap (reimer-5)
-        self.start, self.seconds, self.budget, self.calls = time.monotonic(), seconds, budget, 0
+        # CPU seconds, read at every pair (1.3 µs a reading): the wall clock of a loaded machine cut
+        # katsura-7's first try short (load 6 on 2 cores), and readings far apart let one slow
+        # reduction after another carry reimer-5's first try to 95 s
+        self.start, self.seconds, self.budget = time.process_time(), seconds, budget
 
     def check(self):
-        self.calls += 1
-        if self.budget is not None and self.calls % 8 == 0:
+        if self.budget is not None:
             self.budget.check()
-        if time.monotonic() - self.start >= self.seconds:
+        if time.process_time() - self.start >= self.seconds:
             raise self.Spent
 
 

@@ -250,7 +250,8 @@ class Quotient:
         vecs = vecs / np.linalg.norm(vecs, axis=0)
         # Rayleigh quotients x_i = vᴴ M_{x_i}ᵀ v / vᴴ v: exact for an eigenvector, robust to where the
         # variable sits in the basis (also when x_i is not a basis monomial, Alg. 1 step 3).
-        roots = np.stack([np.einsum("ik,ij,jk->k", vecs.conj(), m.T, vecs) for m in self.mult], axis=1)
+        # (one matrix product each: the three-operand einsum ran in O(δ³) Python-free loops without BLAS)
+        roots = np.stack([np.sum(vecs.conj() * (m.T @ vecs), axis=0) for m in self.mult], axis=1)
         left = np.linalg.inv(vecs)
         cond = np.linalg.norm(left, axis=1) * np.linalg.norm(vecs, axis=0)
         return roots, vals, cond
