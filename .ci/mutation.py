@@ -58,6 +58,11 @@ ROTATIONS_FULL = [
     "tests/rotations/test_invariant_baseline.py::test_adversarial_kinds_high_dimensions",
     "tests/rotations/test_logexp.py::test_exact_log_exp_roundtrip[6",  # exact 6-D: a minute each; 4-D runs
 ]
+# The 100-seed root counts and the template on every instance: their sampled versions run in the selection.
+POLYS_FULL = [
+    "tests/polys/test_solve.py::test_reference_root_counts_100_seeds",
+    "tests/polys/test_template.py::test_template_agrees_with_solve_system_on_every_instance",
+]
 POLYS_FLOAT = ("_core", "_linalg", "resultants", "quotient", "solve", "iterative", "template", "systems")
 GROUPS = {
     "digital": {
@@ -87,7 +92,7 @@ GROUPS = {
         "skip": [],
         "tests": [f"tests/polys/test_{m}.py" for m in ("resultants", "solve", "iterative", "template")]
         + ["tests/property/test_solve_system.py", "tests/property/test_kernels.py"],
-        "deselect": [],
+        "deselect": POLYS_FULL,
     },
 }  # fmt: skip
 # mutmut's exit codes (mutmut/stats.py): 1, 3 a test failed; 36, ±24, 152, 255 timeout (SIGXCPU); -9 the
