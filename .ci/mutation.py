@@ -124,7 +124,8 @@ def configure(group):
     lines = ["[mutmut]", "source_paths = symnum", "also_copy =", "    papers/", "    .ci/", "    tests/"]
     lines += ["only_mutate ="]
     lines += [f"    {g}" for g in spec["mutate"]]
-    lines += ["do_not_mutate ="] + [f"    {g}" for g in spec["skip"]]
+    if spec["skip"]:  # an empty list would read as the pattern ""
+        lines += ["do_not_mutate ="] + [f"    {g}" for g in spec["skip"]]
     # one profile for every run: hypothesis's 200 examples from a fixed seed (--runslow would pick 5000)
     lines += ["pytest_add_cli_args ="]
     lines += [f"    {a}" for a in ("--runslow", "-p", "no:cacheprovider", "-p", "mutation_plugin", "-q",
@@ -165,10 +166,16 @@ def draw_sample(by_file, size):
     return names
 
 
-def generate():
-    """Let mutmut write the mutants (and their .meta files) without running a test: a filter that matches
-    no mutant makes it stop right after generation."""
-    subprocess.run([str(mutmut_script()), "run", "no-such-mutant"], check=False, capture_output=True)
+def generate(group):
+    """Let mutmut write the mutants (.meta files) and its test map (mutants/mutmut-stats.json) without
+    running a mutant: a filter that matches no mutant makes it stop right after them."""
+    Path("mutants").mkdir(exist_ok=True)
+    log = Path(f"mutants/mutmut-{group}-generate.log")
+    with open(log, "w") as out:
+        subprocess.run([str(mutmut_script()), "run", "no-such-mutant"], check=False, stdout=out, stderr=out)
+    if not Path("mutants/mutmut-stats.json").exists():
+        tail = log.read_text(errors="replace")[-3000:]
+        raise SystemExit(f"mutmut wrote no test map (its clean run failed?); the end of {log}:\n{tail}")
 
 
 def mutmut_script():
@@ -337,7 +344,7 @@ def run_group(group, children, rerun=False, sample=None):
     else:
         subprocess.run(["rm", "-rf", "mutants"], check=True)
         if sample:
-            generate()
+            generate(group)
             names = draw_sample(results(GROUPS[group]), sample)
     cmd = [str(mutmut_script()), "run", "--max-children", str(children), *names]
     Path("mutants").mkdir(exist_ok=True)
