@@ -18,6 +18,7 @@ themselves (about 30 minutes of CPU on 2 cores).
 """
 
 import json
+import os
 
 import pandas as pd
 
@@ -56,8 +57,11 @@ def compute(ctx):
     methods = QUICK_METHODS if ctx.quick else METHODS
     prepared = prepare_all(chosen, defs, seed=ctx.seed)
     every = prepared if not ctx.quick else prepare_all(problems, defs, seed=ctx.seed, branches=False)
+    # Full mode: ~30 CPU minutes, one task per problem and method, so a pool of one worker per core
+    # (run_ag gives the same report whatever the executor); a Dask scheduler takes precedence.
+    workers = None if ctx.scheduler or ctx.quick else (os.cpu_count() or 1)
     rep = run_ag(prepared, methods, QUICK_TIMEOUT if ctx.quick else TIMEOUT, variants=True,
-                 address=ctx.scheduler)  # fmt: skip
+                 workers=workers, address=ctx.scheduler)  # fmt: skip
     problem_table, summary, unproved = tables(rep, methods)
     ctx.write_table(problem_table)
     ctx.write_table(summary, "summary")
