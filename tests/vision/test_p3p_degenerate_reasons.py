@@ -33,6 +33,18 @@ def test_each_pair_of_parallel_bearings_is_ill_posed(method, pair):
 
 
 @pytest.mark.parametrize("method", p3p.METHODS)
+@pytest.mark.parametrize("pair", [(0, 1), (0, 2), (1, 2)])
+def test_exactly_parallel_unit_bearings_are_ill_posed(method, pair):
+    """Two bearings (0, 0, 1): their cosine is exactly 1 (no rounding past it), still ill-posed."""
+    world = np.array([[0.0, 0, 5], [1, 0, 6], [0, 1, 4]])
+    y = world / np.linalg.norm(world, axis=1, keepdims=True)
+    y[list(pair)] = [0.0, 0.0, 1.0]
+    result = p3p.poses(world, y, method=method)
+    assert not result.mask.any()
+    assert set(result.reason.tolist()) == {ILL_POSED}
+
+
+@pytest.mark.parametrize("method", p3p.METHODS)
 @pytest.mark.parametrize("unit", [1e-3, 1.0, 1e3])
 def test_nearly_collinear_points_are_collinear_in_every_unit(method, unit):
     """Relative area |d12 × d13|² / max side⁴ = 1e-24 (below the 1e-20 of the test) in mm, m or km."""
