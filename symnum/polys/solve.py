@@ -1230,7 +1230,14 @@ def groebner_roots(q, rng=None):
         others = np.delete(dist, pick)
         # between the group and the next eigenvalue (the Schur reordering recomputes the eigenvalues)
         near, far = dist[pick].max(), others.min() if len(others) else np.inf
-        radius = np.sqrt(near * far) if np.isfinite(far) and far > near else 2 * near + 1e-300
+        # LAPACK's Schur form has its own rounding of the eigenvalues: a radius of a few ulps around an
+        # isolated simple root selects nothing (sdim = 0), so never below a relative floor that stays
+        # inside half the gap to the next eigenvalue.
+        floor = 1e-8 * (1 + abs(tau))
+        if np.isfinite(far) and far > near:
+            radius = max(np.sqrt(near * far), min(floor, far / 2))
+        else:
+            radius = max(2 * near, floor)
         tf, z, sdim = sla.schur(mt, output="complex", sort=lambda v, tau=tau, r=radius: abs(v - tau) <= r)
         basis = z[:, : max(sdim, 1)]
         roots.append([np.trace(basis.conj().T @ mm.T @ basis) / basis.shape[1] for mm in q.mult])
