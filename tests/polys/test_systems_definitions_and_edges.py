@@ -88,3 +88,14 @@ def test_a_system_with_roots_at_infinity_has_a_singular_D(fmt):
         quotient.SingularBlockError, match=r"^D is singular \(.*\); the system may have roots at"
     ):
         quotient.multiplication_matrix([x * y - 1, x * y - 2], [x, y], f0=x + 2 * y + 3, format=fmt)
+
+
+def test_power_iteration_from_a_given_start_at_an_eigenvector_stays_there():
+    """u0 = (1, y, x, xy) at the root ζ = (−1, −2): an eigenvector of the multiplication map, so the
+    iteration started there converges to ζ at once (not to the dominant root (1, 2) a random start finds)."""
+    x, y = sp.symbols("x y")
+    S = resultants.macaulay_matrix([x**2 - 1, y**2 - 4], [x, y], f0=x + 3 * y + 1, format="sparse")
+    res = iterative.power_iteration(S, u0=[1, -2, -1, 2], tol=1e-12)
+    assert res.converged and res.iterations == 1
+    assert np.allclose(res.root, [-1, -2])
+    assert np.allclose(iterative.power_iteration(S, rng=0, tol=1e-12).root, [1, 2])
