@@ -213,6 +213,8 @@ def run_scale(scheme, k, radii, steps=None, method="auto"):
     """
     if scheme not in THEOREM_SHRINK:
         raise ValueError(f"scheme must be 'euler' or 'heun', got {scheme!r}")
+    if method not in ("auto", "steps", "events"):
+        raise ValueError(f"method must be 'auto', 'steps' or 'events', got {method!r}")
     beta = 2**k
     given = np.asarray(radii)
     radii, mask, reason = _radii(radii)

@@ -126,3 +126,11 @@ def test_sweep_task_splits_the_radii_and_defaults_to_the_automatic_method():
     steps = sweep.run_scale("heun", 3, [1])["steps"]  # one turn, ⌊2πβ⌋ + 1 steps at β = 8
     assert steps == analysis.one_turn(8) + 1 and whole["pixel_steps"] == 30 * steps
     assert sweep.sweep_task("heun", 3, 0) == {"radii": 0}
+
+
+def test_run_scale_refuses_an_unknown_method_and_reports_nothing_for_a_masked_radius():
+    with pytest.raises(ValueError, match=r"^method must be 'auto', 'steps' or 'events', got 'fast'$"):
+        sweep.run_scale("euler", 3, [5], method="fast")
+    bad = sweep.run_scale("euler", 5, [0, 20])
+    assert bad["mask"].tolist() == [False, True]
+    assert (bad["breaks"][0], bad["first_break"][0], bad["violations"][0]) == (0, -1, 0)
