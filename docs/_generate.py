@@ -154,7 +154,7 @@ def _cached(name, key_parts, compute):
     return value
 
 
-def _summary_table(summary, methods, extra=""):
+def _summary_table(summary, methods):
     lines = [
         "| method | proved | disproved | unknown | timeout | error | median s | max s |",
         "|---|---|---|---|---|---|---|---|",
@@ -165,7 +165,7 @@ def _summary_table(summary, methods, extra=""):
             f"| {m} | {s['proved']} | {s['disproved']} | {s['unknown']} | {s['timeout']} | "
             f"{s.get('error', 0)} | {s['median_seconds']:.3f} | {s['max_seconds']:.2f} |"
         )
-    return lines + ([extra] if extra else [])
+    return lines
 
 
 def _status_cells(row, methods):
