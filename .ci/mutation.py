@@ -62,8 +62,8 @@ ROTATIONS_FULL = [
 POLYS_FULL = [
     "tests/polys/test_solve.py::test_reference_root_counts_100_seeds",
     "tests/polys/test_template.py::test_template_agrees_with_solve_system_on_every_instance",
-    # Fails on main at 32f7c6e with the symnum profile and seed 0 (a falsifying 'multiple' system, after
-    # this session's solve.py changes; reported): mutmut needs a selection that passes unmutated.
+    # 2.5 minutes per run (200 systems, certified): every mutant of solve_system would pay it. It failed on
+    # main at seed 0 earlier this session (a 'multiple' system; fixed in 24e7447).
     "tests/property/test_solve_system.py::test_certified_roots_are_roots_and_simple_roots_are_found",
 ]
 POLYS_FLOAT = ("_core", "_linalg", "resultants", "quotient", "solve", "iterative", "template", "systems")
