@@ -76,3 +76,14 @@ def test_haar_rotations_of_so_1_are_the_identity():
 
     R = haar_rotations(1, 3, np.random.default_rng(0))
     assert R.shape == (3, 1, 1) and np.array_equal(R, np.ones((3, 1, 1)))
+
+
+def test_uniform_angles_cover_the_whole_turn():
+    """angles="uniform": ⌊n/2⌋ angles ~ U(0, 2π) (spec §9.1 [R]): seen through the eigenvalues, the
+    angles |θ| fill [0, π]."""
+    from symnum.rotations.generate import random_rotations
+
+    R = random_rotations(4, 400, np.random.default_rng(3), angles="uniform")
+    angles = np.abs(np.angle(np.linalg.eigvals(R))).ravel()
+    assert angles.max() > 3.0 and angles.min() < 0.2
+    assert 0.4 < np.mean(angles > np.pi / 2) < 0.6  # |θ| of a uniform θ is uniform on [0, π]
