@@ -357,10 +357,12 @@ def run_group(group, children, rerun=False, sample=None):
 
 
 def main(argv):
-    children, mode, sample = 1, "run", None
-    while argv[:1] and argv[0].startswith("--"):
+    children, mode, sample, names = 1, "run", None, []
+    while argv:  # options and groups in any order
         flag, argv = argv[0], argv[1:]
-        if flag in ("--children", "--sample"):
+        if not flag.startswith("--"):
+            names.append(flag)
+        elif flag in ("--children", "--sample"):
             if not argv[:1] or not argv[0].isdigit() or int(argv[0]) < 1:
                 raise SystemExit(f"{flag} expects a positive integer, got {argv[:1] or 'nothing'}")
             value, argv = int(argv[0]), argv[1:]
@@ -371,7 +373,7 @@ def main(argv):
             raise SystemExit(
                 f"unknown option {flag}; known: --children N, --sample N, --rerun, --report, --summary"
             )
-    groups = [] if mode == "summary" else argv or list(GROUPS)
+    groups = [] if mode == "summary" else names or list(GROUPS)
     unknown = sorted(set(groups) - set(GROUPS))
     if unknown:
         raise SystemExit(f"unknown group(s) {unknown}; known: {', '.join(GROUPS)}")
