@@ -93,7 +93,11 @@ GROUPS = {
     "polys": {
         "mutate": [f"symnum/polys/{m}.py" for m in POLYS_FLOAT],
         "skip": [],
-        "tests": [f"tests/polys/test_{m}.py" for m in ("resultants", "solve", "iterative", "template")]
+        "tests": [
+            f"tests/polys/test_{m}.py"
+            for m in ("resultants", "solve", "iterative", "template", "systems_definitions_and_edges",
+                      "matrix_formats_agree")
+        ]  # fmt: skip
         + ["tests/property/test_solve_system.py", "tests/property/test_kernels.py"],
         "deselect": POLYS_FULL,
     },
