@@ -33,7 +33,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 
 from ..model import Builder, DegenerateConstruction, NotSupported, _FigureFloats, coordinate_model
-from ..runner import METHODS, method_summary, run_jobs
+from ..runner import METHODS, _cell, method_summary, run_jobs  # _cell: the corpus row's cell, one shape
 from . import sketch as S
 from .reader import Construction, read_defs, read_problems, short_name
 from .translate import Untranslatable, goal_calls, translate
@@ -191,17 +191,6 @@ def false_variant(prepared):
 
 # ---------------------------------------------------------------------------------------------------
 # running
-
-
-def _cell(proof):
-    return {
-        "status": proof.status,
-        "seconds": round(proof.seconds, 4),
-        "reason": proof.reason,
-        "ndg": list(proof.ndg),
-        "certificate": list(proof.certificate),
-        "trace": list(proof.trace),
-    }
 
 
 def _guard(cell, residual):
