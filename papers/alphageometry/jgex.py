@@ -25,7 +25,7 @@ import pandas as pd
 from symnum._io import atomic_write
 from symnum.proving.alphageometry.corpus import load, prepare_all, run_ag
 from symnum.proving.runner import METHODS
-from symnum.reproduce import item
+from symnum.reproduce import item, sample_count_bound
 
 QUICK_STEP = 21
 QUICK_METHODS = ("wu", "groebner", "area")
@@ -74,24 +74,9 @@ def compute(ctx):
         "problems_read": len(problems),
         "unsupported_constructions": sum(len(p.unsupported) for p in every),
         "goal_holds_on_figure": sum(p.translation is not None and p.goal_residual <= 1e-9 for p in every),
-        "proved_by_some_method": total_bound(proved_any, len(chosen), len(problems)),
+        "proved_by_some_method": sample_count_bound(proved_any, len(chosen), len(problems)),
         "false_variants_proved": sum(rep["variants"]["proved"].values()),
     }
-
-
-def total_bound(proved, sampled, total, level=0.95):
-    """The count over `total` problems: exact when every problem ran, else the upper end of the
-    Clopper–Pearson interval of the proportion `proved`/`sampled` (at `level`), times `total`.
-
-    >>> total_bound(228, 231, 231), total_bound(10, 11, 231)
-    (228, 230)
-    """
-    if sampled == total:
-        return proved
-    from scipy.stats import beta
-
-    upper = 1.0 if proved == sampled else beta.ppf(1 - (1 - level) / 2, proved + 1, sampled - proved)
-    return int(upper * total)
 
 
 if __name__ == "__main__":

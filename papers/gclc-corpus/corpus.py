@@ -23,7 +23,7 @@ from symnum._io import atomic_write
 from symnum.proving.gclc import read_collection
 from symnum.proving.gclc_report import run_gclc
 from symnum.proving.runner import METHODS
-from symnum.reproduce import item
+from symnum.reproduce import item, sample_count_bound
 
 COLLECTION = "gclc:GoranPredovicCollection"
 QUICK_STEP = 13
@@ -67,7 +67,7 @@ def compute(ctx):
     s = report["summary"]
 
     def count(key):
-        return total_bound(s[key]["proved"], len(chosen), len(theorems))
+        return sample_count_bound(s[key]["proved"], len(chosen), len(theorems))
 
     return {
         "files_read": len(theorems),
@@ -77,21 +77,6 @@ def compute(ctx):
         "groebner_proved": count("groebner"),
         "area_proved": count("area"),
     }
-
-
-def total_bound(proved, sampled, total, level=0.95):
-    """The count over `total` files: exact when every file ran, else the upper end of the Clopper–Pearson
-    interval of the proportion `proved`/`sampled` (at `level`), times `total`.
-
-    >>> total_bound(86, 104, 104), total_bound(7, 8, 104)
-    (86, 103)
-    """
-    if sampled == total:
-        return proved
-    from scipy.stats import beta
-
-    upper = 1.0 if proved == sampled else beta.ppf(1 - (1 - level) / 2, proved + 1, sampled - proved)
-    return int(upper * total)
 
 
 if __name__ == "__main__":

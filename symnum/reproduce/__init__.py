@@ -7,7 +7,7 @@ The comparison is the harness's alone: an item's code never sees the printed val
 (:mod:`~symnum.reproduce.guard`), and any failed check, whatever the item's kind, fails the run.
 """
 
-from symnum.reproduce.compare import CheckResult, Repetitions, compare
+from symnum.reproduce.compare import CheckResult, Repetitions, compare, sample_count_bound
 from symnum.reproduce.expected import Check, ExpectedFileError, ItemValues, load_expected
 from symnum.reproduce.guard import ExpectedAccessError, no_expected_values
 from symnum.reproduce.html import write_html
@@ -50,6 +50,7 @@ __all__ = [
     "no_expected_values",
     "run",
     "run_item",
+    "sample_count_bound",
     "select",
     "unregister",
     "versions",

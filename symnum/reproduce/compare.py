@@ -345,3 +345,37 @@ def _exact(value):
 
 def _scalar(value):
     return float(value)
+
+
+def sample_count_bound(count, sampled, total, level=0.95):
+    """The count over `total` cases that a sample allows: `count` itself when every case ran, else the
+    upper end of the Clopper–Pearson interval of the proportion `count`/`sampled` at `level`, times
+    `total` (rounded down).
+
+    A quick run of a corpus item proves a sample only; compared with a published count ("at least"), the
+    check then says that the published count is not above what the sample allows.
+
+    Parameters
+    ----------
+    count : int
+        Cases of the sample that succeeded.
+    sampled, total : int
+        Size of the sample and of the whole corpus.
+    level : float
+        Confidence level of the two-sided interval.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> sample_count_bound(228, 231, 231), sample_count_bound(10, 11, 231), sample_count_bound(7, 8, 104)
+    (228, 230, 103)
+    """
+    if sampled == total:
+        return count
+    from scipy.stats import beta
+
+    upper = 1.0 if count == sampled else beta.ppf(1 - (1 - level) / 2, count + 1, sampled - count)
+    return int(upper * total)
