@@ -161,20 +161,21 @@ def hilbert_degree(leads, n, dim, limit=20000):
     return int(values[0])
 
 
+def _standard_successors(m, leads):
+    """The monomials m·x_i that no leading monomial (a row of `leads`) divides."""
+    for i in range(len(m)):
+        e = m[:i] + (m[i] + 1,) + m[i + 1 :]
+        if not np.any(np.all(leads <= np.array(e), axis=1)):
+            yield e
+
+
 def _standard_counts(leads, n, cap):
     """Cumulative numbers of standard monomials of degree ≤ s, s = 0..cap."""
     leads = np.array(leads, dtype=np.int64).reshape(-1, n)
     level = {tuple([0] * n)}
     per = [1]
     for _ in range(cap):
-        nxt = set()
-        for m in level:
-            for i in range(n):
-                e = list(m)
-                e[i] += 1
-                e = tuple(e)
-                if e not in nxt and not np.any(np.all(leads <= np.array(e), axis=1)):
-                    nxt.add(e)
+        nxt = {e for m in level for e in _standard_successors(m, leads)}
         per.append(len(nxt))
         level = nxt
     return np.cumsum(per).tolist()
@@ -193,11 +194,8 @@ def normal_set(leads, n):
     while frontier:
         nxt = []
         for m in frontier:
-            for i in range(n):
-                e = list(m)
-                e[i] += 1
-                e = tuple(e)
-                if e not in seen and not np.any(np.all(leads <= np.array(e), axis=1)):
+            for e in _standard_successors(m, leads):
+                if e not in seen:
                     seen.add(e)
                     nxt.append(e)
         frontier = nxt
