@@ -217,23 +217,37 @@ def parametrization(out, n):
     return int(degree), _poly(w), _poly(dw), per
 
 
-def roots(out, n):
-    """Complex roots (k, n) of the parametrization, from certified balls of the roots of w.
+def roots(out, n, isolate=False):
+    """Complex roots (k, n) of the parametrization at the roots of w, and the degree D of the ideal.
 
-    The parametrization's coefficients have hundreds of digits and cancel at the roots: the working
-    precision doubles until every coordinate's ball is accurate to 53 bits relative to the root's size.
+    w is factored over ℤ first (FLINT: noon-5's degree-233 w splits into 41 factors of degree ≤ 6). The
+    roots of each factor come either from double-precision eigenvalues refined by Newton in ball arithmetic
+    and the Ehrlich–Aberth iteration (:func:`eigen_roots`, :func:`aberth`, :func:`refine_roots`; the default:
+    cheap, and the Krawczyk test on the original equations that every route ends with decides whether they
+    are right), or, with ``isolate=True``, from FLINT's certified
+    isolation (``complex_roots``), which cannot miss a root. The parametrization's coefficients have
+    hundreds of digits and cancel at the roots: the working precision doubles until every coordinate's ball
+    is accurate to 53 bits relative to the root's size.
     """
     degree, w, dw, per = parametrization(out, n)
     if w.degree() < 1:
         raise MsolveError("msolve's eliminating polynomial is constant")
-    # measured (katsura-7, noon-5, cyclic-6, reimer-5, eco-7: 256–512 bits suffice, and FLINT's root
-    # isolation costs about the same at 64 and 512 bits): start at 512, double when a ball is too wide
+    factors = [f for f, _ in w.factor()[1]]
+    seeds = None if isolate else [aberth(f, eigen_roots(f)) for f in factors]
+    dw, per = exact_acb_poly(dw), [p if p == "t" else (exact_acb_poly(p[0]), p[1]) for p in per]
+    # measured (katsura-7, noon-5, cyclic-6, reimer-5, eco-7): 256–512 bits suffice, and FLINT's root
+    # isolation costs about the same at 64 and 512 bits: start at 512, double when a ball is too wide
     prec = 512
     old = flint.ctx.prec
     try:
         for _ in range(6):
             flint.ctx.prec = prec
-            rows = _evaluate(w, dw, per)
+            taus = [
+                tau
+                for k, f in enumerate(factors)
+                for tau in ([r for r, _ in f.complex_roots()] if isolate else refine_roots(f, seeds[k], prec))
+            ]
+            rows = _evaluate(taus, dw, per)
             if rows is not None:
                 return degree, np.array(rows, dtype=complex).reshape(-1, n)
             prec *= 2
@@ -242,11 +256,170 @@ def roots(out, n):
     raise MsolveError(f"the roots of msolve's parametrization were not resolved at {prec // 2} bits")
 
 
-def _evaluate(w, dw, per):
+def eigen_roots(f):
+    """Double-precision roots of an integer polynomial: the eigenvalues of its companion matrix (numpy),
+    after the substitution t = 2^e s that makes the constant and leading coefficients of the same size (2^e
+    is about the geometric mean of the roots' moduli), so that coefficients of thousands of bits fit in
+    floats. Only seeds: the monomial basis makes roots of high degree ill-conditioned (reimer-5's w of
+    degree 144: relative errors up to 0.8).
+
+    Examples
+    --------
+    >>> sorted((eigen_roots(flint.fmpz_poly([-(10**40), 0, 1])).real / 10**20).tolist())
+    [-1.0, 1.0]
+    """
+    c = [int(v) for v in f.coeffs()]  # low to high degree
+    d = len(c) - 1
+    if d < 1:
+        return np.zeros(0, dtype=complex)
+    low = next(k for k, v in enumerate(c) if v)  # t^low divides f: `low` roots at 0
+    logs = [math.log2(abs(v)) if v else None for v in c]
+    e = round((logs[low] - logs[d]) / (d - low)) if d > low else 0
+    top = math.ceil(max(lg + k * e for k, lg in enumerate(logs) if lg is not None))
+    scaled = [_ldexp(v, k * e - top) for k, v in enumerate(c)]
+    found = np.roots(scaled[::-1]) * 2.0**e
+    return np.asarray(found, dtype=complex)
+
+
+def _ldexp(v, shift):
+    """float(v · 2^shift) for an integer v of any size (0 below the float range)."""
+    if v == 0:
+        return 0.0
+    cut = max(abs(v).bit_length() - 60, 0)
+    return math.ldexp(float(v >> cut if v > 0 else -((-v) >> cut)), cut + shift)
+
+
+def aberth(f, z, iterations=150, tol=1e-13):
+    """All roots of f to double precision by the Ehrlich–Aberth iteration (Bini, Numer. Algorithms 1996)
+    from the seeds z:
+
+        z_k ← z_k − N_k / (1 − N_k Σ_{j≠k} 1/(z_k − z_j)),    N_k = f(z_k) / f'(z_k),
+
+    with N_k evaluated in ball arithmetic (FLINT, C: the monomial coefficients cancel far beyond double
+    precision near the roots; the precision doubles while a ball of N_k is wide) and the rest in numpy. A
+    root stops moving once its correction is below `tol` relative to its size (measured on reimer-5's w:
+    ~30 evaluations per root instead of 150 for all). Points, not proofs: the caller certifies.
+
+    Examples
+    --------
+    >>> z = aberth(flint.fmpz_poly([2, 0, 1]), np.array([1.0 + 0.5j, -1.0 - 0.5j]))
+    >>> sorted(np.round(z.imag, 12).tolist())
+    [-1.414213562373, 1.414213562373]
+    """
+    fa = exact_acb_poly(f)
+    dfa = exact_acb_poly(f.derivative())
+    z = np.where(np.isfinite(z), z, 0.0).astype(complex)
+    mate = _conjugate_mates(z)
+    lead = mate < 0
+    lead[mate >= 0] = z[mate >= 0].imag > 0  # of a conjugate pair, only the upper one is iterated
+    active = np.ones(len(z), dtype=bool)
+    bits = 128
+    old = flint.ctx.prec
+    try:
+        for _ in range(iterations):
+            idx = np.flatnonzero(active & lead)
+            if len(idx) == 0:
+                break
+            newton, wide = _newton_ratios(fa, dfa, z[idx], bits)
+            if wide and bits < 64 * max(64, f.height_bits()):
+                bits *= 2
+                continue
+            diff = z[idx, None] - z[None, :]
+            diff[np.arange(len(idx)), idx] = np.inf
+            pull = (1.0 / diff).sum(axis=1)
+            step = newton / (1.0 - newton * pull)
+            step[~np.isfinite(step)] = 0.0
+            z[idx] -= step
+            # a pair near the real axis may be two real roots: both are iterated from there on
+            near = (mate[idx] >= 0) & (np.abs(z[idx].imag) <= 4 * np.abs(step))
+            lead[mate[idx[near]]] = True
+            mate[mate[idx[near]]], mate[idx[near]] = -1, -1
+            paired = idx[mate[idx] >= 0]
+            z[mate[paired]] = z[paired].conj()
+            done = idx[np.abs(step) <= tol * np.abs(z[idx])]
+            active[done] = False
+    finally:
+        flint.ctx.prec = old
+    return z
+
+
+def _conjugate_mates(z):
+    """For seeds closed under conjugation (numpy's eigenvalues of a real matrix are), the index of each
+    non-real seed's conjugate; −1 for real seeds and when the seeds are not symmetric. Iterating one root of
+    each pair halves the evaluations (the polynomial is real, so the iteration keeps the symmetry)."""
+    mate = np.full(len(z), -1)
+    upper, lower = np.flatnonzero(z.imag > 0), np.flatnonzero(z.imag < 0)
+    if len(upper) != len(lower):
+        return mate
+    up = upper[np.lexsort((z[upper].imag, z[upper].real))]
+    low = lower[np.lexsort((-z[lower].imag, z[lower].real))]
+    if not np.array_equal(z[up], z[low].conj()):
+        return mate
+    mate[up], mate[low] = low, up
+    return mate
+
+
+def exact_acb_poly(f):
+    """An fmpz_poly as an acb_poly with exact coefficients, whatever the working precision
+    (the conversion rounds to ``flint.ctx.prec`` bits: 53 by default, far below a coefficient of w)."""
+    old = flint.ctx.prec
+    flint.ctx.prec = max(old, f.height_bits() + 64)
+    try:
+        return flint.acb_poly(f)
+    finally:
+        flint.ctx.prec = old
+
+
+def _newton_ratios(fa, dfa, z, bits):
+    """f(z)/f'(z) at the points z (complex doubles) at `bits` of precision; and whether a ball was wide."""
+    flint.ctx.prec = bits
+    xs = [flint.acb(complex(v)) for v in z]
+    out = np.empty(len(z), dtype=complex)
+    wide = False
+    for k, (a, b) in enumerate(
+        zip(fa.evaluate(xs, algorithm="iter"), dfa.evaluate(xs, algorithm="iter"), strict=True)
+    ):
+        r = a / b
+        out[k] = complex(r.mid())
+        wide |= not r.rad() <= 1e-3 * abs(out[k]) + 1e-15 * abs(z[k])
+    return out, wide
+
+
+def refine_roots(f, z, prec):
+    """Newton's iteration on f at `prec` bits from roots z accurate to about 40 bits (each step doubles the
+    correct bits, so ⌈log₂(prec/40)⌉ + 1 steps): points as acb with zero radius."""
+    fa = exact_acb_poly(f)
+    dfa = exact_acb_poly(f.derivative())
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        x = [flint.acb(complex(v)) for v in z]
+        for _ in range(math.ceil(math.log2(prec / 40)) + 1):
+            fx, dx = fa.evaluate(x, algorithm="iter"), dfa.evaluate(x, algorithm="iter")
+            for k, (a, b) in enumerate(zip(fx, dx, strict=True)):
+                new = x[k] - a / b
+                if new.is_finite():
+                    x[k] = flint.acb(new.real.mid(), new.imag.mid())
+    finally:
+        flint.ctx.prec = old
+    return x
+
+
+def _evaluate(taus, dw, per):
+    """The coordinates x_i = −v_i(τ) / (c_i w'(τ)) (or τ itself) at every τ (w' and v_i as exact acb_polys),
+    or None if a ball is wider than 2⁻⁵³ of the root's size (more precision is needed)."""
+    if not taus:
+        return []
+    den = dw.evaluate(taus, algorithm="iter")
+    cols = []
+    for p in per:
+        if p == "t":
+            cols.append(taus)
+            continue
+        vals = p[0].evaluate(taus, algorithm="iter")
+        cols.append([-v / (p[1] * d) for v, d in zip(vals, den, strict=True)])
     rows = []
-    for tau, _ in w.complex_roots():
-        den = dw(tau)
-        row = [tau if p == "t" else -p[0](tau) / (p[1] * den) for p in per]
+    for row in zip(*cols, strict=True):
         if not all(z.is_finite() for z in row):
             return None
         mid = [complex(float(z.real.mid()), float(z.imag.mid())) for z in row]
@@ -275,9 +448,18 @@ def solve(t, gens, polish=True, tol=1e-10, threads=1, timeout=None):
         from .solve import SolverError
 
         raise SolverError(f"method='msolve' needs real rational (or float) coefficients: {exc}") from None
-    degree, found = roots(out, n)
-    mult = np.ones(len(found), dtype=int)
     bezout = math.prod(_core.degree(p) for p in t) if len(t) == n else 0
-    sol = _finish(found, mult, t, gens, len(found), polish, None, tol, "msolve", None, bezout, exact=True)
-    sol.info["msolve"] = {"degree": degree, "distinct": len(found), "executable": executable()}
+    for isolate in (False, True):
+        # approximations first; when one root fails the certificate, the isolation that cannot miss one
+        degree, found = roots(out, n, isolate=isolate)
+        mult = np.ones(len(found), dtype=int)
+        sol = _finish(found, mult, t, gens, len(found), polish, None, tol, "msolve", None, bezout, exact=True)
+        if sol.certified.all():
+            break
+    sol.info["msolve"] = {
+        "degree": degree,
+        "distinct": len(found),
+        "executable": executable(),
+        "roots of w": "isolated" if isolate else "approximated",
+    }
     return sol
