@@ -93,10 +93,13 @@ GROUPS = {
     "polys": {
         "mutate": [f"symnum/polys/{m}.py" for m in POLYS_FLOAT],
         "skip": [],
+        # solve_groebner, groebner_roots_schur_radius, modular: solve.py's Gröbner route, its certificate
+        # and its exact rank profiles (issue 16); groebner: the systems' definitions through the exact engine
         "tests": [
             f"tests/polys/test_{m}.py"
             for m in ("resultants", "solve", "iterative", "template", "systems_definitions_and_edges",
-                      "matrix_formats_agree")
+                      "matrix_formats_agree", "solve_groebner", "groebner_roots_schur_radius", "modular",
+                      "groebner")
         ]  # fmt: skip
         + ["tests/property/test_solve_system.py", "tests/property/test_kernels.py"],
         "deselect": POLYS_FULL,
