@@ -17,15 +17,16 @@ In one run it prints
 then says which targets are met: every Table 1.1 row under 1 s, katsura-5 complete in under 0.5 s, at least
 10× faster than SymPy on every system SymPy finishes.
 
-``--families`` (issue 16) runs instead, once per system and each in its own process with a deadline
-(``--timeout``, default 60 s): :func:`symnum.polys.solve_system` with ``method="auto"``, ``"groebner"`` and
-``"macaulay"``, msolve itself (``-P 1``: the parametrization of every complex root; the reference) and
-SymPy's ``solve_poly_system`` on katsura-4…7, cyclic-4…6, eco-5…7, noon-3…5, reimer-3…5 and the issue's
-hard cases. It prints CPU seconds (ours: the process's own CPU plus its children's, so that msolve's time
-counts when ``auto`` delegates to it, marked ``*``), roots found / certified, and the ratios to msolve and
-SymPy, then the targets: ``auto`` within 3× of msolve on katsura-7, cyclic-6, eco-7, noon-5, reimer-5;
-``groebner`` complete within the deadline there; never fewer roots than SymPy and ≥ 10× faster where it
-finishes.
+``--families`` (issue 16) runs instead, per system and route in its own process with a deadline
+(``--timeout``, default 60 s per run), the median CPU of up to ``--repeat`` runs (one when they add up
+to more than 5 s; msolve as many times; SymPy once): :func:`symnum.polys.solve_system` with
+``method="auto"``, ``"groebner"`` and ``"macaulay"``, msolve itself (``-P 1``: the parametrization of
+every complex root; the reference) and SymPy's ``solve_poly_system`` on katsura-4…7, cyclic-4…6, eco-5…7,
+noon-3…5, reimer-3…5 and the issue's hard cases. It prints CPU seconds (ours: the process's own CPU plus
+its children's, so that msolve's time counts when ``auto`` delegates to it, marked ``*``), roots found /
+certified, and the ratios to msolve and SymPy, then the targets: ``auto`` within 3× of msolve on
+katsura-7, cyclic-6, eco-7, noon-5, reimer-5; ``groebner`` complete within the deadline there; never
+fewer roots than SymPy and ≥ 10× faster where it finishes.
 
 BLAS runs on one thread (``OPENBLAS_NUM_THREADS=1`` unless set): the matrices here are small, and on a shared
 machine extra BLAS threads only contend.
@@ -255,14 +256,7 @@ import sympy as sp
 from symnum.polys import systems
 
 
-def reimer(n):
-    x = list(sp.symbols(f"x1:{n + 1}"))
-    return [sp.expand(sum((-1) ** j * 2 * x[j] ** k for j in range(n)) - 1) for k in range(2, n + 2)], x
-
-
 def system(name, n):
-    if name == "reimer":
-        return reimer(int(n))
     if name != "hard":
         return getattr(systems, name)(int(n))
     x, y, z = sp.symbols("x y z")
@@ -283,11 +277,12 @@ from symnum import polys
 from symnum.polys.solve import PolyEval
 from symnum.polys import _core
 
-name, n, method = sys.argv[1:4]
+name, n, method, repeat = sys.argv[1:5]
 eqs, gens = system(name, n)
-start, cpu = time.perf_counter(), time.process_time()
-out = {}
-try:
+
+
+def once():
+    out = {}
     if method == "sympy":
         sols = sp.solve_poly_system(eqs, *gens)
         roots = np.array([[complex(sp.N(v, 30)) for v in s] for s in (sols or [])], dtype=complex)
@@ -299,11 +294,29 @@ try:
         out.update(roots=len(sol), certified=int(sol.certified.sum()), dimension=sol.dimension,
                    multiplicity=int(sol.multiplicity.sum()), residual=float(sol.residuals.max()),
                    route=sol.method, delegated=sol.info.get("delegated"))
+    return out
+
+
+def cpu_now():  # this process's CPU and its children's (msolve when auto delegates to it)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + children.ru_utime + children.ru_stime
+
+
+cpus, walls, out = [], [], {}
+try:
+    for _ in range(int(repeat)):  # the first run included: a user's first call pays what it pays
+        start, cpu = time.perf_counter(), cpu_now()
+        out = once()
+        cpus.append(cpu_now() - cpu)
+        walls.append(time.perf_counter() - start)
+        if sum(walls) > 5:  # long runs vary less; one is enough
+            break
 except Exception as exc:
     out["error"] = f"{type(exc).__name__}: {' '.join(str(exc).split())[:90]}"
-children = resource.getrusage(resource.RUSAGE_CHILDREN)
-out["cpu"] = time.process_time() - cpu + children.ru_utime + children.ru_stime
-out["wall"] = time.perf_counter() - start
+if cpus:
+    out["cpu"], out["wall"], out["runs"] = float(np.median(cpus)), float(np.median(walls)), len(cpus)
+else:
+    out["cpu"] = None
 print(json.dumps(out))
 """
 )
@@ -319,10 +332,10 @@ sys.stdout.write(msolve.write_input(_core.terms(eqs, gens), len(gens)))
 )
 
 
-def _family_run(name, n, method, timeout):
-    cmd = [sys.executable, "-c", FAMILY_WORKER, name, str(n), method]
-    try:
-        done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+def _family_run(name, n, method, timeout, repeat):
+    cmd = [sys.executable, "-c", FAMILY_WORKER, name, str(n), method, str(repeat)]
+    try:  # runs after the first one only while they add up to less than 5 s
+        done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout + 5)
     except subprocess.TimeoutExpired:
         return {"error": f"did not finish in {timeout:g} s", "cpu": None}
     lines = done.stdout.strip().splitlines()
@@ -331,8 +344,9 @@ def _family_run(name, n, method, timeout):
     return json.loads(lines[-1])
 
 
-def _msolve_run(name, n, timeout):
-    """CPU seconds of the msolve program alone (``-P 1``, one thread) and its root count, or None."""
+def _msolve_run(name, n, timeout, repeat):
+    """Median CPU seconds of the msolve program alone (``-P 1``, one thread) over up to `repeat` runs (as
+    many as :func:`_family_run` makes of ours), and its root count; None without msolve."""
     import resource
 
     from symnum.polys import msolve
@@ -343,19 +357,24 @@ def _msolve_run(name, n, timeout):
     text = subprocess.run(
         [sys.executable, "-c", MSOLVE_WRITER, name, str(n)], capture_output=True, text=True, check=True
     ).stdout
+    cpus, walls = [], []
     with __import__("tempfile").TemporaryDirectory() as tmp:
         src, dst = Path(tmp) / "in.ms", Path(tmp) / "out.ms"
         src.write_text(text)
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        start = time.perf_counter()
-        try:
-            subprocess.run([exe, "-f", src, "-o", dst, "-P", "1", "-t", "1"], timeout=timeout, check=True)
-        except subprocess.TimeoutExpired:
-            return {"error": f"did not finish in {timeout:g} s", "cpu": None}
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        cpu = after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
+        for _ in range(repeat):
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            start = time.perf_counter()
+            try:
+                subprocess.run([exe, "-f", src, "-o", dst, "-P", "1", "-t", "1"], timeout=timeout, check=True)
+            except subprocess.TimeoutExpired:
+                return {"error": f"did not finish in {timeout:g} s", "cpu": None}
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpus.append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
+            walls.append(time.perf_counter() - start)
+            if sum(walls) > 5:
+                break
         out = msolve.parse_output(dst.read_text())
-    info = {"cpu": cpu, "wall": time.perf_counter() - start}
+    info = {"cpu": statistics.median(cpus), "wall": statistics.median(walls), "runs": len(cpus)}
     try:
         degree, w, _, _ = msolve.parametrization(out, len(text.splitlines()[0].split(",")))
         info["roots"], info["degree"] = w.degree(), degree
@@ -375,11 +394,12 @@ def _cell(r, ref=None):
     return f"{r['cpu']:7.2f}{star}{roots:>8}{ratio}"
 
 
-def bench_families(timeout, only=None):
-    """One run per system and route; returns {label: {route: result}}."""
+def bench_families(timeout, only=None, repeat=5):
+    """Per system and route, the median of up to `repeat` runs in one process (one when runs add up to more
+    than 5 s); returns {label: {route: result}}."""
     print(
-        f"Families (one run each, own process, deadline {timeout:g} s). Cells: CPU s, roots[/certified], "
-        "ratio to msolve's CPU; * = auto delegated to msolve"
+        f"Families (median CPU of up to {repeat} runs, each route in its own process, deadline {timeout:g} s "
+        "per run). Cells: CPU s, roots[/certified], ratio to msolve's CPU; * = auto delegated to msolve"
     )
     routes = ["auto", "groebner", "macaulay", "sympy"]
     print(f"{'system':22} {'msolve -P 1':>15}" + "".join(f"{r:>23}" for r in routes))
@@ -388,10 +408,10 @@ def bench_families(timeout, only=None):
         label = f"{name}-{n}" if name != "hard" else n
         if only and label not in only:
             continue
-        ms = _msolve_run(name, n, timeout)
+        ms = _msolve_run(name, n, timeout, repeat)
         row = {"msolve": ms}
         for route in routes:
-            row[route] = _family_run(name, n, route, timeout)
+            row[route] = _family_run(name, n, route, timeout, 1 if route == "sympy" else repeat)
         ref = ms["cpu"] if ms and ms.get("cpu") and "error" not in ms else None
         ms_txt = (
             "(no msolve)"
@@ -416,7 +436,11 @@ def _family_targets(table, timeout):
             print(f"  {label}: auto within 3x of msolve: {verdict} ({ratio:.1f}x, {how})")
         else:
             print(f"  {label}: auto within 3x of msolve: no ratio ({auto.get('error', 'no msolve')})")
-        done = "error" not in grob and grob.get("certified") == grob.get("dimension")
+        done = (
+            "error" not in grob
+            and grob.get("certified") == grob.get("dimension")
+            and (grob.get("cpu") or 0) <= timeout
+        )
         print(
             f"  {label}: groebner complete within {timeout:g} s: {'met' if done else 'NOT met'} "
             f"({grob.get('roots', grob.get('error'))} roots, {grob.get('cpu') or 0:.1f} s)"
@@ -444,7 +468,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if args.families:
         only = {s for s in args.only.split(",") if s}
-        bench_families(args.timeout, only or None)
+        bench_families(args.timeout, only or None, args.repeat)
         return
     print(
         f"BLAS threads: OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}; "

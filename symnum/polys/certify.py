@@ -50,92 +50,120 @@ def _ball(c):
 
 
 class BallSystem:
-    """F and its Jacobian as term lists with ball coefficients, evaluated on acb vectors."""
+    """F and its Jacobian on acb vectors: C_F · m(x) and C_J · m(x), with m(x) the distinct monomials of F
+    and J (each one product of a shorter monomial and one unknown, in Python) and the exact coefficient
+    matrices C_F, C_J (products in C, FLINT's acb_mat)."""
 
     def __init__(self, t, n):
-        self.n = n
-        self.f = [[(m, _ball(c)) for m, c in p.items()] for p in t]
-        self.df = []
+        self.n, self.m = n, len(t)
+        rows_f, rows_j = [dict(p) for p in t], []
         for p in t:
-            row = []
             for j in range(n):
-                terms = []
-                for m, c in p.items():
-                    if m[j]:
-                        e = list(m)
-                        e[j] -= 1
-                        terms.append((tuple(e), _ball(c) * m[j]))
-                row.append(terms)
-            self.df.append(row)
-        self.top = [max((m[j] for p in t for m in p), default=0) for j in range(n)]
+                rows_j.append({_lower(e, j): c * e[j] for e, c in p.items() if e[j]})
+        self.chain = _monomial_chain({e for row in rows_f + rows_j for e in row}, n)
+        index = {e: k for k, (e, _, _) in enumerate(self.chain)}
+        self.cf = _coefficient_matrix(rows_f, index)
+        self.cj = _coefficient_matrix(rows_j, index)
+        self.eye = flint.acb_mat(n, n, [1 if i == j else 0 for i in range(n) for j in range(n)])
 
-    def _powers(self, x):
-        out = []
-        for j in range(self.n):
-            pw = [flint.acb(1)]
-            for _ in range(self.top[j]):
-                pw.append(pw[-1] * x[j])
-            out.append(pw)
-        return out
-
-    @staticmethod
-    def _eval(terms, pw):
-        acc = flint.acb(0)
-        for m, c in terms:
-            v = c
-            for j, e in enumerate(m):
-                if e:
-                    v = v * pw[j][e]
-            acc += v
-        return acc
+    def monomials(self, x):
+        """The column m(x) of the monomials at the acb vector x."""
+        vals = []
+        for _, parent, j in self.chain:
+            vals.append(flint.acb(1) if parent < 0 else vals[parent] * x[j])
+        return flint.acb_mat(len(vals), 1, vals)
 
     def values(self, x):
-        pw = self._powers(x)
-        return [self._eval(terms, pw) for terms in self.f]
+        return (self.cf * self.monomials(x)).entries()
 
     def jacobian(self, x):
-        pw = self._powers(x)
-        return [[self._eval(terms, pw) for terms in row] for row in self.df]
+        """J(x) as an (m, n) acb_mat."""
+        return flint.acb_mat(self.m, self.n, (self.cj * self.monomials(x)).entries())
 
 
-def _point(v, real):
-    return flint.acb(float(v.real), 0.0 if real else float(v.imag))
+def _lower(e, j):
+    return e[:j] + (e[j] - 1,) + e[j + 1 :]
 
 
-def krawczyk_one(system, x, real=False, tries=4):
-    """Radius r of a box x ± r (real and imaginary parts) proven to hold exactly one root, or None."""
+def _monomial_chain(needed, n):
+    """Every needed exponent with its chain to 1: (exponent, index of the exponent one lower, the unknown
+    that multiplies it), parents first."""
+    closure = set()
+    for e in needed:
+        while e not in closure:
+            closure.add(e)
+            j = next((j for j, k in enumerate(e) if k), None)
+            if j is None:
+                break
+            e = _lower(e, j)
+    closure.add((0,) * n)
+    chain, index = [], {}
+    for e in sorted(closure, key=lambda e: (sum(e), e)):
+        j = next((j for j, k in enumerate(e) if k), None)
+        parent = -1 if j is None else index[_lower(e, j)]
+        index[e] = len(chain)
+        chain.append((e, parent, -1 if j is None else j))
+    return chain
+
+
+def _coefficient_matrix(rows, index):
+    out = flint.acb_mat(len(rows), len(index))
+    for i, row in enumerate(rows):
+        for e, c in row.items():
+            out[i, index[e]] = _ball(c)
+    return out
+
+
+def krawczyk_one(system, x, real=False, tries=4, y=None):
+    """Radius r of a box x ± r (real and imaginary parts) proven to hold exactly one root, or None.
+
+    `y` ≈ J(x)⁻¹ (any matrix: the test is rigorous for every Y; a good one makes it pass); computed from
+    the ball Jacobian's midpoints when not given.
+    """
     n = system.n
-    xt = [_point(v, real) for v in x]
-    mid = np.array([complex(float(v.real.mid()), float(v.imag.mid())) for v in xt])
-    jac = np.array(
-        [[complex(float(e.real.mid()), float(e.imag.mid())) for e in row] for row in system.jacobian(xt)]
-    )
-    if jac.shape[0] != n or not np.all(np.isfinite(jac)):
+    mid = np.array(x, dtype=complex)
+    if real:
+        mid = mid.real.astype(complex)
+    xt = [flint.acb(complex(v)) for v in mid]
+    if y is None:
+        jac = system.jacobian(xt)
+        y = _inverse(np.array([complex(e.mid()) for e in jac.entries()]).reshape(jac.nrows(), jac.ncols()))
+    if y is None or y.shape != (n, n) or not np.all(np.isfinite(y)):
         return None
-    try:
-        y = np.linalg.inv(jac)
-    except np.linalg.LinAlgError:
-        return None
-    if not np.all(np.isfinite(y)):
-        return None
-    ymat = flint.acb_mat([[flint.acb(float(v.real), float(v.imag)) for v in row] for row in y])
-    fx = flint.acb_mat([[v] for v in system.values(xt)])
-    centre = flint.acb_mat([[v] for v in xt]) - ymat * fx
-    step = np.array([abs(complex(float(v.real.mid()), float(v.imag.mid()))) for v in (ymat * fx).entries()])
+    ymat = _point_matrix(y)
+    yf = ymat * flint.acb_mat(n, 1, system.values(xt))
+    centre = flint.acb_mat(n, 1, xt) - yf
+    step = max(abs(complex(v.mid())) for v in yf.entries())
     rho = max(1.0, float(np.max(np.abs(mid))))
-    r = max(10.0 * float(step.max()), 1e-14 * rho)
-    eye = flint.acb_mat([[flint.acb(1 if i == j else 0) for j in range(n)] for i in range(n)])
+    r = max(10.0 * step, 1e-14 * rho)
+    eye = system.eye
     for _ in range(tries):
-        box = [flint.acb(flint.arb(v.real.mid(), r), flint.arb(v.imag.mid(), r)) for v in xt]
-        jx = flint.acb_mat(system.jacobian(box))
-        diff = flint.acb_mat([[b - v] for b, v in zip(box, xt, strict=True)])
-        k = centre + (eye - ymat * jx) * diff
+        box = [flint.acb(flint.arb(v.real, r), flint.arb(v.imag, r)) for v in mid]
+        around = flint.acb(flint.arb(0, r), flint.arb(0, r))  # X − x̃, the same in every coordinate
+        k = centre + (eye - ymat * system.jacobian(box)) * flint.acb_mat(n, 1, [around] * n)
         if all(b.contains_interior(kv) for b, kv in zip(box, k.entries(), strict=True)):
             return r
         r *= 1e3
         if r > 1e-3 * rho:
             break
     return None
+
+
+def _point_matrix(a):
+    """A complex numpy matrix as an exact acb_mat (real and imaginary parts separately: half the cost)."""
+    rows, cols = a.shape
+    re = flint.acb_mat(flint.arb_mat(rows, cols, a.real.ravel().tolist()))
+    im = flint.acb_mat(flint.arb_mat(rows, cols, a.imag.ravel().tolist()))
+    return re + im * flint.acb(0, 1)
+
+
+def _inverse(jac):
+    if not np.all(np.isfinite(jac)):
+        return None
+    try:
+        return np.linalg.inv(jac)
+    except np.linalg.LinAlgError:
+        return None
 
 
 def krawczyk(t, roots, real=False):
@@ -149,11 +177,17 @@ def krawczyk(t, roots, real=False):
     radius = np.full(len(roots), np.inf)
     if len(roots) == 0:
         return ok, radius
-    system = BallSystem(t, roots.shape[1])
+    n = roots.shape[1]
+    system = BallSystem(t, n)
+    from .solve import PolyEval  # the batched float Jacobian: Y ≈ J(x̃)⁻¹ needs no rigour
+
+    centres = roots.real.astype(complex) if real else roots
+    jac = PolyEval(t, n).jacobian(centres) if len(t) == n else None
     with _precision(PREC):
         for k, x in enumerate(roots):
+            y = None if jac is None else _inverse(jac[k])
             try:
-                r = krawczyk_one(system, x, real=real)
+                r = krawczyk_one(system, x, real=real, y=y)
             except (ValueError, ZeroDivisionError, OverflowError):
                 r = None
             if r is not None:

@@ -23,6 +23,7 @@ Examples
 [0, [1, [[[Fraction(3, 2), Fraction(7, 4)]]]]]
 """
 
+import functools
 import math
 import os
 import re
@@ -53,7 +54,13 @@ def executable():
         return None
     if env:
         return env if Path(env).is_file() else None
-    found = shutil.which("msolve")
+    return _found(os.environ.get("PATH", ""))
+
+
+@functools.lru_cache(maxsize=8)
+def _found(path):
+    """msolve on `path` (the PATH variable's value: a cache key) or in the wheel; looked up once."""
+    found = shutil.which("msolve", path=path)
     if found:
         return found
     for base in {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"], *sys.path}:
@@ -97,28 +104,23 @@ def write_input(t, n):
     return ",".join(names) + "\n0\n" + ",\n".join(lines) + "\n"
 
 
-_TOKEN = re.compile(r"\s*(?:(\[|\]|,|/|\^|:)|'([^']*)'|(-?\d+))")
+_TOKEN = re.compile(r"\s*(?:(\[|\]|,|/|\^|:)|'([^']*)'|(-?\d+)|(\S))")
 
 
 def _tokens(text):
     """Brackets, commas, ``/``, ``^``, quoted names and integers; anything else is an error."""
-    pos, n = 0, len(text)
     out = []
-    while pos < n:
-        m = _TOKEN.match(text, pos)
-        if m is None or m.end() == pos:
-            if text[pos:].strip() == "":
-                break
-            raise MsolveError(f"unexpected character {text[pos]!r} at offset {pos} of msolve's output")
-        punct, name, number = m.groups()
+    for m in _TOKEN.finditer(text):
+        punct, name, number, other = m.groups()
+        if other is not None:
+            raise MsolveError(f"unexpected character {other!r} at offset {m.start(4)} of msolve's output")
         if punct is not None:
             if punct != ":":
                 out.append(punct)
         elif name is not None:
             out.append(("name", name))
-        else:
+        elif number is not None:
             out.append(int(number))
-        pos = m.end()
     return out
 
 

@@ -1367,9 +1367,12 @@ def _condition(ev, x):
     """2-norm condition numbers of D⁻¹ J at the points ``x`` (invariant to scaling an equation)."""
     if len(x) == 0:
         return np.zeros(0)
-    return np.array(
-        [np.linalg.cond(j) if np.all(np.isfinite(j)) else np.inf for j in _scaled_jacobian(ev, x)]
-    )
+    js = _scaled_jacobian(ev, x)
+    out = np.full(len(x), np.inf)
+    finite = np.all(np.isfinite(js), axis=(1, 2))
+    if finite.any():
+        out[finite] = np.linalg.cond(js[finite])
+    return out
 
 
 def _root_condition(ev, x):
@@ -1378,11 +1381,13 @@ def _root_condition(ev, x):
         return np.zeros(0)
     rho = np.maximum(1.0, np.max(np.abs(x), axis=1).astype(float))
     out = np.full(len(x), np.inf)
-    for i, j in enumerate(_scaled_jacobian(ev, x)):
-        if np.all(np.isfinite(j)):
-            sv = np.linalg.svd(j, compute_uv=False)
-            if sv[-1] > 0 and j.shape[0] >= j.shape[1]:
-                out[i] = np.sqrt(j.shape[1]) / sv[min(j.shape) - 1] / rho[i]
+    js = _scaled_jacobian(ev, x)
+    m, n = js.shape[1:]
+    finite = np.all(np.isfinite(js), axis=(1, 2))
+    if m >= n and finite.any():
+        smallest = np.linalg.svd(js[finite], compute_uv=False)[:, n - 1]
+        with np.errstate(divide="ignore"):
+            out[finite] = np.where(smallest > 0, np.sqrt(n) / smallest / rho[finite], np.inf)
     return out
 
 

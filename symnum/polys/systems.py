@@ -1,4 +1,4 @@
-"""Benchmark polynomial systems: katsura, cyclic, eco, noon, P3P (Bondyfalat 2000, (2.1)) and look-alikes of
+"""Benchmark polynomial systems: katsura, cyclic, eco, noon, reimer, P3P (Bondyfalat 2000, (2.1)) and look-alikes of
 the Table 1.1 families (s44 … s22445, sq4 … sq6) and the `sing` example (§1.3.3).
 
 Each function returns ``(polys, gens)``: sympy expressions and their variables.
@@ -67,6 +67,20 @@ def noon(n):
     c = sp.Rational(11, 10)
     polys = [sp.expand(x[i] * sum(x[j] ** 2 for j in range(n) if j != i) - c * x[i] + 1) for i in range(n)]
     return polys, x
+
+
+def reimer(n):
+    """Reimer-n (PoSSo test suite): Σ_j (−1)^(j+1) 2 x_j^k − 1 = 0 for k = 2..n+1; reimer-3 has 12 roots,
+    reimer-4 36, reimer-5 144.
+
+    Examples
+    --------
+    >>> polys, gens = reimer(2)
+    >>> polys[0]
+    2*x1**2 - 2*x2**2 - 1
+    """
+    x = _vars("x", n)
+    return [sp.expand(sum((-1) ** j * 2 * x[j] ** k for j in range(n)) - 1) for k in range(2, n + 2)], x
 
 
 P3P_PARAMS = sp.symbols("p q r a b c")

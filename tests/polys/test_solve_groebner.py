@@ -11,14 +11,8 @@ from symnum.polys.solve import PolyEval, _core
 X, Y, Z = sp.symbols("x y z")
 
 
-def reimer(n):
-    """Reimer-n: Σ_j (−1)^(j+1) 2 x_j^k − 1 = 0 for k = 2..n+1 (PoSSo test suite)."""
-    x = list(sp.symbols(f"x1:{n + 1}"))
-    return [sp.expand(sum((-1) ** j * 2 * x[j] ** k for j in range(n)) - 1) for k in range(2, n + 2)], x
-
-
 def family(name, n):
-    return reimer(n) if name == "reimer" else getattr(systems, name)(n)
+    return getattr(systems, name)(n)
 
 
 def _check_complete(sol, system, gens, count):
