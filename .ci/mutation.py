@@ -65,6 +65,9 @@ POLYS_FULL = [
     # 2.5 minutes per run (200 systems, certified): every mutant of solve_system would pay it. It failed on
     # main at seed 0 earlier this session (a 'multiple' system; fixed in 24e7447).
     "tests/property/test_solve_system.py::test_certified_roots_are_roots_and_simple_roots_are_found",
+    # 20 s each under mutmut's trampolines (0.5 s without); seeds 0, 1, 3, 4 of the same test run
+    "tests/polys/test_solve_groebner.py::test_seeded_random_dense_systems_up_to_6_unknowns[2]",
+    "tests/polys/test_solve_groebner.py::test_seeded_random_dense_systems_up_to_6_unknowns[5]",
 ]
 POLYS_FLOAT = ("_core", "_linalg", "resultants", "quotient", "solve", "iterative", "template", "systems")
 GROUPS = {
@@ -94,12 +97,16 @@ GROUPS = {
         "mutate": [f"symnum/polys/{m}.py" for m in POLYS_FLOAT],
         "skip": [],
         # solve_groebner, groebner_roots_schur_radius, modular: solve.py's Gröbner route, its certificate
-        # and its exact rank profiles (issue 16); groebner: the systems' definitions through the exact engine
+        # and its exact rank profiles (issue 16); then the tests written against this group's survivors.
+        # Not the tests of the exact engine alone (ring, groebner, triangular: they reach no mutated
+        # function but the systems' definitions, at 90 s a run).
         "tests": [
             f"tests/polys/test_{m}.py"
             for m in ("resultants", "solve", "iterative", "template", "systems_definitions_and_edges",
                       "matrix_formats_agree", "solve_groebner", "groebner_roots_schur_radius", "modular",
-                      "groebner")
+                      "errors_name_the_input", "term_inputs_agree", "random_linear_form_separates_roots",
+                      "linalg_routes_agree", "inverse_power_scale_and_solvers", "real_roots_without_radii",
+                      "quotient_routes_agree", "linear_form_given_or_random")
         ]  # fmt: skip
         + ["tests/property/test_solve_system.py", "tests/property/test_kernels.py"],
         "deselect": POLYS_FULL,

@@ -1,0 +1,52 @@
+"""Bad input and failed solves raise errors that say what is wrong: the argument, the equation, the monomial,
+the block that is singular, the solver that broke down."""
+
+import importlib
+import warnings
+
+import numpy as np
+import pytest
+import scipy.sparse as sps
+import sympy as sp
+
+from symnum import polys
+from symnum.polys import _core
+
+# symnum.polys re-exports the function multiplication_matrix under the module's name
+quotient = importlib.import_module("symnum.polys.quotient")
+iterative = importlib.import_module("symnum.polys.iterative")
+
+X, Y, A = sp.symbols("x y a")
+
+
+def test_params_that_are_not_symbols_are_refused_by_name():
+    with pytest.raises(TypeError, match="params must be sympy Symbols"):
+        _core.terms([A * X**2 - 1], [X, Y], params=["a"])
+
+
+def test_text_is_refused_in_a_parametric_family_too():
+    with pytest.raises(TypeError, match="not text"):
+        _core.terms(["a*x**2 - 1"], [X, Y], params=[A])
+    with pytest.raises(TypeError, match="not text"):
+        _core.terms(["x**2 - 1"], [X, Y])
+
+
+def test_a_term_dict_coefficient_that_is_no_number_names_its_equation_and_monomial():
+    with pytest.raises(polys.InputError, match=r"equation 1: coefficient a of the monomial \(1,\)"):
+        polys.solve_system([X**2 - 1, {(1,): A, (0,): 1}], [X])
+
+
+def test_a_numerically_singular_d_block_says_roots_at_infinity():
+    # 1e-310 x^2 + x + 1: D = [1e-310] is not exactly singular but D^-1 C overflows (a root near -1e310)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the overflow itself (SciPy warns)
+        with pytest.raises(polys.SingularBlockError, match="numerically singular"):
+            quotient.multiplication_matrix([1e-310 * X**2 + X + 1], [X], f0=X)
+
+
+def test_a_gmres_breakdown_names_gmres(monkeypatch):
+    a = sps.csc_matrix(np.array([[4.0, 1.0], [1.0, 3.0]]))
+    solver = iterative._Solver(a, "gmres")
+    monkeypatch.setattr(iterative.spla, "gmres", lambda *args, **kwargs: (np.zeros(2), -1))
+    with pytest.raises(np.linalg.LinAlgError, match="GMRES breakdown"):
+        solver(np.ones(2))
