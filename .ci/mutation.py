@@ -107,7 +107,8 @@ GROUPS = {
                       "errors_name_the_input", "term_inputs_agree", "random_linear_form_separates_roots",
                       "linalg_routes_agree", "inverse_power_scale_and_solvers", "real_roots_without_radii",
                       "quotient_routes_agree", "linear_form_given_or_random", "quotient_conventions",
-                      "matrix_format_choice", "nullspace_degree_bound", "sparse_lu_keeps_the_given_order")
+                      "matrix_format_choice", "nullspace_degree_bound", "sparse_lu_keeps_the_given_order",
+                      "mpmath_and_float_systems_agree")
         ]  # fmt: skip
         + ["tests/property/test_solve_system.py", "tests/property/test_kernels.py"],
         "deselect": POLYS_FULL,
