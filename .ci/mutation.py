@@ -108,7 +108,7 @@ GROUPS = {
                       "linalg_routes_agree", "inverse_power_scale_and_solvers", "real_roots_without_radii",
                       "quotient_routes_agree", "linear_form_given_or_random", "quotient_conventions",
                       "matrix_format_choice", "nullspace_degree_bound", "sparse_lu_keeps_the_given_order",
-                      "mpmath_and_float_systems_agree")
+                      "mpmath_and_float_systems_agree", "to_sympy_keeps_precision")
         ]  # fmt: skip
         + ["tests/property/test_solve_system.py", "tests/property/test_kernels.py"],
         "deselect": POLYS_FULL,
