@@ -25,9 +25,11 @@ def test_params_that_are_not_symbols_are_refused_by_name():
 
 
 def test_text_is_refused_in_a_parametric_family_too():
-    with pytest.raises(TypeError, match="not text"):
+    # the message names what is accepted instead
+    accepted = "polynomials must be sympy expressions, Polys or dicts, not text"
+    with pytest.raises(TypeError, match=accepted):
         _core.terms(["a*x**2 - 1"], [X, Y], params=[A])
-    with pytest.raises(TypeError, match="not text"):
+    with pytest.raises(TypeError, match=accepted):
         _core.terms(["x**2 - 1"], [X, Y])
 
 
