@@ -367,8 +367,12 @@ def run_group(group, children, rerun=False, sample=None):
             names = draw_sample(results(GROUPS[group]), sample)
     cmd = [str(mutmut_script()), "run", "--max-children", str(children), *names]
     Path("mutants").mkdir(exist_ok=True)
-    with open(f"mutants/mutmut-{group}.log", "w") as log:  # its progress line is long: kept out of CI logs
-        subprocess.run(cmd, check=False, stdout=log, stderr=subprocess.STDOUT)
+    log = Path(f"mutants/mutmut-{group}.log")
+    with open(log, "w") as out:  # its progress line is long: kept out of CI logs
+        subprocess.run(cmd, check=False, stdout=out, stderr=subprocess.STDOUT)
+    if not Path("mutants/mutmut-stats.json").exists():  # the clean run failed: no mutant ran
+        tail = log.read_text(errors="replace")[-3000:]
+        raise SystemExit(f"mutmut wrote no test map (its clean run failed?); the end of {log}:\n{tail}")
     return write_report(group, time.time() - start, children, add_to_previous=rerun)
 
 
