@@ -22,7 +22,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SUBPACKAGES = ("kernels", "algebra", "polys", "vision", "proving", "rotations", "digital", "experiments",
-               "reproduce")  # fmt: skip
+               "reproduce", "errors")  # fmt: skip
 
 
 def version():

@@ -29,6 +29,7 @@ import re
 import sympy
 
 from symnum.algebra import brackets as _b
+from symnum.errors import InputError
 
 _NAME = re.compile(r"[^\W\d_][\w']*|∞\d+")
 _NUMBER = re.compile(r"\d+")
@@ -36,7 +37,7 @@ _NUMBER = re.compile(r"\d+")
 _LETTER = re.compile(r"[^\W\d_][\d']*|∞\d+")
 
 
-class BracketSyntaxError(ValueError):
+class BracketSyntaxError(InputError):
     """A bracket-polynomial text that does not follow the grammar; ``position`` is 0-based."""
 
     def __init__(self, message, text, position):

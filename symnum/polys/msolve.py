@@ -38,11 +38,13 @@ from pathlib import Path
 import flint
 import numpy as np
 
+from symnum.errors import SymnumError
+
 from . import _core
 from .gbsolve import NotExact, exact_coefficient
 
 
-class MsolveError(RuntimeError):
+class MsolveError(SymnumError, RuntimeError):
     """msolve is not installed, failed, or printed something this parser does not know."""
 
 

@@ -11,11 +11,13 @@ import scipy.linalg as sla
 import sympy as sp  # noqa: F401  (used by the doctests)
 from sympy.polys.matrices.exceptions import DMError
 
+from symnum.errors import SymnumError
+
 from . import _core, _linalg
 from .resultants import MacaulayMatrix, macaulay_matrix
 
 
-class SingularBlockError(np.linalg.LinAlgError):
+class SingularBlockError(SymnumError, np.linalg.LinAlgError):
     """D (or Δ) is singular: roots at infinity, a non-generic system, or a positive-dimensional one."""
 
 

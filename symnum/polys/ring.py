@@ -45,6 +45,8 @@ from numbers import Integral, Rational
 import flint
 import sympy
 
+from symnum.errors import SymnumError
+
 #: monomial orders by their FLINT names, with SymPy's aliases
 ORDERS = {
     "lex": "lex",
@@ -56,22 +58,22 @@ ORDERS = {
 _NMOD_LIMIT = 2**63
 
 
-class RingError(TypeError):
+class RingError(SymnumError, TypeError):
     """Elements of two different rings combined, or a value a ring cannot hold."""
 
 
-class UnknownVariableError(KeyError):
+class UnknownVariableError(SymnumError, KeyError):
     """A symbol that is not a variable (nor a parameter) of the ring."""
 
     def __str__(self):
         return str(self.args[0])
 
 
-class ExactDivisionError(ArithmeticError):
+class ExactDivisionError(SymnumError, ArithmeticError):
     """A division that is not exact in the ring."""
 
 
-class NotPolynomialError(ValueError):
+class NotPolynomialError(SymnumError, ValueError):
     """An expression that is not a polynomial (a float, a root, a function, a negative power …)."""
 
 

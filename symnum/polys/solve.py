@@ -27,11 +27,14 @@ import scipy.sparse as sps
 import scipy.sparse.linalg  # noqa: F401  (sps.linalg)
 import sympy as sp
 
+from symnum import errors
+from symnum.errors import SymnumError
+
 from . import _core, _linalg
 from .resultants import macaulay_matrix
 
 
-class SolverError(ValueError):
+class SolverError(SymnumError, ValueError):
     """The system cannot be solved as posed; the message says why."""
 
 
@@ -52,9 +55,9 @@ class SolverBudgetError(SolverError):
     system; another route (``method="groebner"``, a larger budget) may decide it."""
 
 
-class InputError(SolverError):
+class InputError(errors.InputError, SolverError):
     """An equation is not a polynomial with finite numeric coefficients in the unknowns; the message names
-    it (index and expression)."""
+    it (index and expression). A :class:`symnum.errors.InputError` and a :class:`SolverError`."""
 
 
 # ---------------------------------------------------------------------------------------------------------

@@ -54,6 +54,8 @@ from pathlib import Path
 
 import sympy
 
+from symnum.errors import InputError
+
 from .corpora import corpus_path, is_corpus_name
 from .model import QUANTITIES, RELATIONS, DegenerateConstruction, quantity
 from .statement import Call, Statement, Step, _check
@@ -75,7 +77,7 @@ SUPPORTED = {"point", "line", "intersec", "intersec2", "online", "oncircle", "mi
 DEFAULT_T = (0.37, 0.61, 0.23, 0.83)
 
 
-class GclcError(ValueError):
+class GclcError(InputError):
     """A GCLC file we cannot translate; the message is ``file:line: what``."""
 
     def __init__(self, message, path="<gcl>", line=0):

@@ -46,6 +46,7 @@ import flint
 import sympy
 
 from symnum._sympy import as_sympy
+from symnum.errors import SymnumError
 from symnum.polys.fraction import FracElement, FracField
 from symnum.polys.ring import PolyElement, PolyRing
 from symnum.polys.triangular import coefficients_raw
@@ -55,11 +56,11 @@ from .statement import Call, StatementSyntaxError
 HALF = sympy.Rational(1, 2)
 
 
-class DegenerateConstruction(ValueError):
+class DegenerateConstruction(SymnumError, ValueError):
     """A construction that is impossible for every choice of the free parameters (e.g. ``AB ∩ AB``)."""
 
 
-class NotSupported(ValueError):
+class NotSupported(SymnumError, ValueError):
     """A statement a method cannot handle (the reason is the message)."""
 
 

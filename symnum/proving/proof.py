@@ -3,10 +3,12 @@
 import time
 from dataclasses import asdict, dataclass, field
 
+from symnum.errors import SymnumError
+
 STATUSES = ("proved", "disproved", "unknown", "timeout")
 
 
-class Timeout(Exception):
+class Timeout(SymnumError):
     """Raised by :meth:`Deadline.check` when the time budget of a method is spent."""
 
 

@@ -50,6 +50,8 @@ from pathlib import Path
 
 import sympy
 
+from symnum.errors import InputError
+
 #: Constructions of points, lines and circles, with their argument kinds (p point, l line, c circle,
 #: n number or parameter name). ``...`` marks optional trailing arguments.
 CONSTRUCTIONS = {
@@ -115,7 +117,7 @@ _TOKEN = re.compile(
 )
 
 
-class StatementSyntaxError(ValueError):
+class StatementSyntaxError(InputError):
     """A malformed statement; the message is ``file:line:column: what is wrong``."""
 
     def __init__(self, message, line=0, column=0, path="<text>"):

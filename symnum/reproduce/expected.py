@@ -47,6 +47,7 @@ except ModuleNotFoundError:  # Python 3.10
 
 import numpy as np
 
+from symnum.errors import InputError
 from symnum.reproduce.guard import ExpectedAccessError
 
 COMPARES = ("close", "equal", "order", "magnitude", "at_most", "at_least", "band")
@@ -74,7 +75,7 @@ CHECK_KEYS = {
 ITEM_KEYS = {"checks", "source", "title", "note"}
 
 
-class ExpectedFileError(ValueError):
+class ExpectedFileError(InputError):
     """A malformed ``expected.toml``: the message names the file, the key and the problem."""
 
 

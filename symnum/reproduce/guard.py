@@ -12,6 +12,8 @@ import os
 import sys
 import threading
 
+from symnum.errors import SymnumError
+
 #: The file name the guard refuses.
 EXPECTED_NAME = "expected.toml"
 _STATE = threading.local()
@@ -19,7 +21,7 @@ _INSTALLED = []
 _LOCK = threading.Lock()
 
 
-class ExpectedAccessError(PermissionError):
+class ExpectedAccessError(SymnumError, PermissionError):
     """An item's code tried to read the printed values: the comparison is the harness's alone."""
 
 

@@ -14,6 +14,7 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
+from symnum.errors import SymnumError
 from symnum.reproduce.guard import no_expected_values
 
 KINDS = ("exact", "statistical", "qualitative")
@@ -24,7 +25,7 @@ _LOADED = set()
 _BROKEN = {}  # script path -> traceback of the error that stopped it loading
 
 
-class UnknownItemError(LookupError):
+class UnknownItemError(SymnumError, LookupError):
     """An item id that is not registered; the message names the closest known ids."""
 
 

@@ -2,10 +2,12 @@
 
 import numpy as np
 
+from symnum.errors import SymnumError
+
 MAX_N = 15
 
 
-class NotARotationError(ValueError):
+class NotARotationError(SymnumError, ValueError):
     """The input is not a (near-)rotation: wrong shape, NaN/inf, improper or too far from SO(n)."""
 
 

@@ -44,6 +44,7 @@ from pathlib import Path
 import numpy as np
 
 from symnum._io import atomic_write
+from symnum.errors import InputError
 
 __all__ = [
     "RECORD_TYPES",
@@ -82,7 +83,7 @@ _ELISION = re.compile(r"[\s⋮:.…]+")
 _HEADER = re.compile(r"[A-Za-z0-9_\-]+(\.[A-Za-z0-9_\-]+)*\.data")
 
 
-class SceneFileError(ValueError):
+class SceneFileError(InputError):
     """A syntax or reference error in a scene file; the message names the file, the line and the record."""
 
     def __init__(self, file, line, record, message):

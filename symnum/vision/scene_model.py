@@ -29,6 +29,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from symnum.errors import InputError
+
 __all__ = ["SceneModelError", "Statement", "SceneModel", "parse_model", "read_model", "format_model"]
 
 KINDS = ("point", "line", "plane")
@@ -46,7 +48,7 @@ _TOKEN = re.compile(
 )
 
 
-class SceneModelError(ValueError):
+class SceneModelError(InputError):
     """A syntax or meaning error in a scene description, at ``file:line:column``."""
 
     def __init__(self, file, line, column, message):

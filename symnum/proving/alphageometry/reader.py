@@ -37,6 +37,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from symnum.errors import InputError
+
 from ..corpora import corpus_path, is_corpus_name
 
 #: Goal predicates and their number of arguments (``None``: at least the given minimum, see GOAL_MIN).
@@ -51,7 +53,7 @@ _NUMBER = re.compile(r"-?\d+\Z")
 _FLOAT = re.compile(r"-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?\Z")
 
 
-class AGSyntaxError(ValueError):
+class AGSyntaxError(InputError):
     """A malformed problem or definition; the message is ``file:line: what is wrong``."""
 
     def __init__(self, message, path="<ag>", line=0):

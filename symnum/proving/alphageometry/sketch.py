@@ -32,6 +32,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from symnum.errors import SymnumError
+
 #: relative margin of the negative preconditions (ncoll, npara, nperp, diff): a draw closer than this
 #: to the degenerate case is rejected, so that every check on the figure is well conditioned
 MARGIN = 1e-3
@@ -39,11 +41,11 @@ MARGIN = 1e-3
 SAME = 1e-9
 
 
-class SketchError(ValueError):
+class SketchError(SymnumError, ValueError):
     """A draw that failed (no intersection, a precondition, too close or too far): draw again."""
 
 
-class Unsupported(ValueError):
+class Unsupported(SymnumError, ValueError):
     """A construction or predicate without a numeric meaning here."""
 
 

@@ -47,6 +47,8 @@ from dataclasses import dataclass, field
 
 import sympy
 
+from symnum.errors import SymnumError
+
 from ..model import Builder, DegenerateConstruction, FloatBackend, Line
 from ..statement import Call, Statement, Step, _check
 from . import sketch as S
@@ -72,7 +74,7 @@ RESERVED = {
 FIT_TOL = 1e-9
 
 
-class Untranslatable(ValueError):
+class Untranslatable(SymnumError, ValueError):
     """A construction or goal of the problem that has no translation (the message names it)."""
 
 

@@ -23,6 +23,8 @@ import os
 from importlib import resources
 from pathlib import Path
 
+from symnum.errors import SymnumError
+
 #: family prefix → (environment variable overriding its folder, packaged folder)
 FAMILIES = {"gclc": ("SYMNUM_GCLC", "gclc"), "ag": ("SYMNUM_AG", "alphageometry")}
 #: named members of each family, relative to the family's folder ("" is the folder itself)
@@ -36,7 +38,7 @@ MEMBERS = {
 }
 
 
-class CorpusNotFoundError(LookupError):
+class CorpusNotFoundError(SymnumError, LookupError):
     """A corpus name that is not known, or whose files are missing."""
 
 
