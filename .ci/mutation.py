@@ -69,6 +69,10 @@ POLYS_FULL = [
     "tests/polys/test_solve_groebner.py::test_seeded_random_dense_systems_up_to_6_unknowns[2]",
     "tests/polys/test_solve_groebner.py::test_seeded_random_dense_systems_up_to_6_unknowns[5]",
 ]
+# The exact engine's own tests: they reach no mutated function but the systems' definitions (groebner: 90 s
+# a run for that), or need the optional msolve program (not in the job's environment).
+POLYS_EXACT_ONLY = ("ring", "groebner", "triangular", "msolve_roots")
+ROOT = Path(__file__).resolve().parents[1]
 POLYS_FLOAT = ("_core", "_linalg", "resultants", "quotient", "solve", "iterative", "template", "systems")
 GROUPS = {
     "digital": {
@@ -96,20 +100,13 @@ GROUPS = {
     "polys": {
         "mutate": [f"symnum/polys/{m}.py" for m in POLYS_FLOAT],
         "skip": [],
-        # solve_groebner, groebner_roots_schur_radius, modular: solve.py's Gröbner route, its certificate
-        # and its exact rank profiles (issue 16); then the tests written against this group's survivors.
-        # Not the tests of the exact engine alone (ring, groebner, triangular: they reach no mutated
-        # function but the systems' definitions, at 90 s a run).
+        # every test of tests/polys but the exact engine's own (see POLYS_EXACT_ONLY): solve.py's Gröbner
+        # route and certificate (issue 16) included, and the tests written against this group's survivors
         "tests": [
-            f"tests/polys/test_{m}.py"
-            for m in ("resultants", "solve", "iterative", "template", "systems_definitions_and_edges",
-                      "matrix_formats_agree", "solve_groebner", "groebner_roots_schur_radius", "modular",
-                      "errors_name_the_input", "term_inputs_agree", "random_linear_form_separates_roots",
-                      "linalg_routes_agree", "inverse_power_scale_and_solvers", "real_roots_without_radii",
-                      "quotient_routes_agree", "linear_form_given_or_random", "quotient_conventions",
-                      "matrix_format_choice", "nullspace_degree_bound", "sparse_lu_keeps_the_given_order",
-                      "mpmath_and_float_systems_agree", "to_sympy_keeps_precision")
-        ]  # fmt: skip
+            f"tests/polys/{p.name}"
+            for p in sorted((ROOT / "tests/polys").glob("test_*.py"))
+            if p.stem.removeprefix("test_") not in POLYS_EXACT_ONLY
+        ]
         + ["tests/property/test_solve_system.py", "tests/property/test_kernels.py"],
         "deselect": POLYS_FULL,
     },
