@@ -73,12 +73,37 @@ class BallSystem:
             vals.append(flint.acb(1) if parent < 0 else vals[parent] * x[j])
         return flint.acb_mat(len(vals), 1, vals)
 
+    def monomials_at(self, xs):
+        """The monomials at k acb vectors, as the columns of a (T, k) acb_mat."""
+        one = flint.acb(1)
+        rows = []
+        for _, parent, j in self.chain:
+            rows.append(
+                [one] * len(xs) if parent < 0 else [v * x[j] for v, x in zip(rows[parent], xs, strict=True)]
+            )
+        return flint.acb_mat(len(rows), len(xs), [v for row in rows for v in row])
+
+    def values_at(self, xs):
+        """F at k acb vectors: a list of k (m, 1) acb_mats (one product in C for all of them)."""
+        return _columns(self.cf * self.monomials_at(xs), self.m, 1)
+
+    def jacobians_at(self, xs):
+        """J at k acb vectors (or boxes): a list of k (m, n) acb_mats."""
+        return _columns(self.cj * self.monomials_at(xs), self.m, self.n)
+
     def values(self, x):
         return (self.cf * self.monomials(x)).entries()
 
     def jacobian(self, x):
         """J(x) as an (m, n) acb_mat."""
         return flint.acb_mat(self.m, self.n, (self.cj * self.monomials(x)).entries())
+
+
+def _columns(mat, rows, cols):
+    """The k columns of an (rows·cols, k) acb_mat, each reshaped to (rows, cols)."""
+    k = mat.ncols()
+    flat = mat.entries()
+    return [flint.acb_mat(rows, cols, flat[c::k]) for c in range(k)]
 
 
 def _lower(e, j):
@@ -179,20 +204,53 @@ def krawczyk(t, roots, real=False):
         return ok, radius
     n = roots.shape[1]
     system = BallSystem(t, n)
+    centres = roots.real.astype(complex) if real else roots
     from .solve import PolyEval  # the batched float Jacobian: Y ≈ J(x̃)⁻¹ needs no rigour
 
-    centres = roots.real.astype(complex) if real else roots
-    jac = PolyEval(t, n).jacobian(centres) if len(t) == n else None
+    ys = [_inverse(j) for j in PolyEval(t, n).jacobian(centres)] if len(t) == n else [None] * len(roots)
     with _precision(PREC):
+        first = _first_tries(system, centres, ys) if len(t) == n else [None] * len(roots)
         for k, x in enumerate(roots):
-            y = None if jac is None else _inverse(jac[k])
-            try:
-                r = krawczyk_one(system, x, real=real, y=y)
-            except (ValueError, ZeroDivisionError, OverflowError):
-                r = None
+            r = first[k]
+            if r is None:  # the first box was too small or too large: the one-root test tries others
+                try:
+                    r = krawczyk_one(system, x, real=real, y=ys[k])
+                except (ValueError, ZeroDivisionError, OverflowError):
+                    r = None
             if r is not None:
                 ok[k], radius[k] = True, r
     return ok, radius
+
+
+def _first_tries(system, centres, ys):
+    """:func:`krawczyk_one`'s first box at every root at once (F and J(X) for all roots in two products
+    in C): the radius where the test passed, None elsewhere."""
+    n = system.n
+    live = [k for k, y in enumerate(ys) if y is not None and np.all(np.isfinite(centres[k]))]
+    out = [None] * len(centres)
+    if not live:
+        return out
+    xts = [[flint.acb(complex(v)) for v in centres[k]] for k in live]
+    boxes, tests = [], []
+    try:
+        values = system.values_at(xts)
+        for k, xt, fx in zip(live, xts, values, strict=True):
+            ymat = _point_matrix(ys[k])
+            yf = ymat * fx
+            step = max(abs(complex(v.mid())) for v in yf.entries())
+            rho = max(1.0, float(np.max(np.abs(centres[k]))))
+            r = max(10.0 * step, 1e-14 * rho)
+            boxes.append([flint.acb(flint.arb(v.real, r), flint.arb(v.imag, r)) for v in centres[k]])
+            tests.append((k, r, ymat, flint.acb_mat(n, 1, xt) - yf))
+        jacs = system.jacobians_at(boxes)
+    except (ValueError, ZeroDivisionError, OverflowError):
+        return out
+    for (k, r, ymat, centre), box, jx in zip(tests, boxes, jacs, strict=True):
+        around = flint.acb(flint.arb(0, r), flint.arb(0, r))
+        kx = centre + (system.eye - ymat * jx) * flint.acb_mat(n, 1, [around] * n)
+        if all(b.contains_interior(v) for b, v in zip(box, kx.entries(), strict=True)):
+            out[k] = r
+    return out
 
 
 def disjoint(roots, radius):
