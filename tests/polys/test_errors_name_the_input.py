@@ -52,3 +52,14 @@ def test_a_gmres_breakdown_names_gmres(monkeypatch):
     monkeypatch.setattr(iterative.spla, "gmres", lambda *args, **kwargs: (np.zeros(2), -1))
     with pytest.raises(np.linalg.LinAlgError, match="GMRES breakdown"):
         solver(np.ones(2))
+
+
+@pytest.mark.parametrize("cap", [4, 5])
+def test_the_null_space_route_names_the_last_degree_it_tried(cap):
+    # x y = 1 twice over: a curve, so no rank gap ever shows; the route stops at the cap and says so
+    with pytest.raises(polys.SolverBudgetError) as info:
+        polys.nullspace_quotient([X * Y - 1, X**2 * Y**2 - 1], [X, Y], max_degree=cap)
+    message = str(info.value)
+    assert f"no rank gap appeared up to degree {cap} " in message and f"max_degree={cap}" in message
+    profile = message.split("rank profile [")[1].split("]")[0].split(", ")
+    assert len(profile) == cap + 1  # r_0..r_cap: the profile of that last degree
