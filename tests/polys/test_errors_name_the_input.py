@@ -54,7 +54,7 @@ def test_a_gmres_breakdown_names_gmres(monkeypatch):
         solver(np.ones(2))
 
 
-@pytest.mark.parametrize("cap", [4, 5])
+@pytest.mark.parametrize("cap", [5, 6])
 def test_the_null_space_route_names_the_last_degree_it_tried(cap):
     # x y = 1 twice over: a curve, so no rank gap ever shows; the route stops at the cap and says so
     with pytest.raises(polys.SolverBudgetError) as info:
