@@ -77,12 +77,31 @@ class PolyEval:
         self.cfloat = [
             np.array([_core.to_number(c, "float") for c in cs], dtype=complex) for cs in self.coeffs
         ]
+        self._stacked = None
+
+    def _float_layout(self):
+        """Every term of F and of J stacked (exponents, coefficients, output slot), for complex points:
+        a handful of numpy calls per evaluation instead of one per equation and unknown."""
+        if self._stacked is None:
+            m, n = len(self.exps), self.n
+            rows_f = [(e, c, i) for i, (es, cs) in enumerate(zip(self.exps, self.cfloat, strict=True))
+                      for e, c in zip(es, cs, strict=True)]  # fmt: skip
+            rows_j = []
+            for e, c, i in rows_f:
+                for j in np.flatnonzero(e):
+                    d = e.copy()
+                    d[j] -= 1
+                    rows_j.append((d, c * e[j], i * n + j))
+            self._stacked = tuple(_stack(rows, size) for rows, size in ((rows_f, m), (rows_j, m * n)))
+        return self._stacked
 
     def _powers(self, x, e):
         # x: (k, n) → (k, T) values of the monomials x^e
         return np.prod(x[:, None, :] ** e[None, :, :], axis=2)
 
     def values(self, x):
+        if x.dtype != object:
+            return _stacked_eval(x, *self._float_layout()[0])
         return np.stack([self._powers(x, e) @ c for e, c in zip(self.exps, self._c(x), strict=True)], axis=1)
 
     def scale(self, x):
@@ -101,6 +120,8 @@ class PolyEval:
 
     def jacobian(self, x):
         k = x.shape[0]
+        if x.dtype != object:
+            return _stacked_eval(x, *self._float_layout()[1]).reshape(k, len(self.exps), self.n)
         out = np.zeros((k, len(self.exps), self.n), dtype=x.dtype if x.dtype == object else complex)
         for i, (e, c) in enumerate(zip(self.exps, self._c(x), strict=True)):
             for j in range(self.n):
@@ -120,6 +141,31 @@ class PolyEval:
         v = np.abs(self.values(x)).astype(float)
         s = np.abs(self.scale(x)).astype(float)
         return np.max(v / np.maximum(s, np.finfo(float).tiny), axis=1)
+
+
+def _stack(rows, size):
+    """(exponents (R, n), sparse (R, size) coefficient matrix) of terms (exponent, coefficient, slot)."""
+    if not rows:
+        return np.zeros((0, 0), dtype=np.int64), sps.csr_matrix((0, size), dtype=complex)
+    exps = np.array([r[0] for r in rows], dtype=np.int64)
+    coef = sps.csr_matrix(
+        ([r[1] for r in rows], ([k for k in range(len(rows))], [r[2] for r in rows])),
+        shape=(len(rows), size),
+        dtype=complex,
+    )
+    return exps, coef
+
+
+def _stacked_eval(x, exps, coef):
+    """Σ_terms c x^e into each slot, at complex points x (k, n): the monomials from a table of powers."""
+    x = np.asarray(x, dtype=complex)
+    if exps.shape[0] == 0:
+        return np.zeros((x.shape[0], coef.shape[1]), dtype=complex)
+    mono = np.ones((x.shape[0], exps.shape[0]), dtype=complex)
+    for j, top in enumerate(exps.max(axis=0)):
+        if top:
+            mono *= (x[:, j : j + 1] ** np.arange(top + 1))[:, exps[:, j]]
+    return np.asarray(coef.T @ mono.T).T
 
 
 def newton_polish(evaluator, roots, iterations=8, dps=None):
