@@ -144,15 +144,16 @@ class PolyEval:
 
 
 def _stack(rows, size):
-    """(exponents (R, n), sparse (R, size) coefficient matrix) of terms (exponent, coefficient, slot)."""
-    if not rows:
-        return np.zeros((0, 0), dtype=np.int64), sps.csr_matrix((0, size), dtype=complex)
-    exps = np.array([r[0] for r in rows], dtype=np.int64)
-    coef = sps.csr_matrix(
-        ([r[1] for r in rows], ([k for k in range(len(rows))], [r[2] for r in rows])),
-        shape=(len(rows), size),
-        dtype=complex,
-    )
+    """(exponents (R, n), (R, size) coefficient matrix: dense when small, else sparse) of the terms
+    (exponent, coefficient, slot)."""
+    exps = np.array([r[0] for r in rows], dtype=np.int64).reshape(len(rows), -1)
+    slots = np.array([r[2] for r in rows], dtype=np.int64)
+    values = np.array([r[1] for r in rows], dtype=complex)
+    if len(rows) * size <= 4_000_000:
+        coef = np.zeros((len(rows), size), dtype=complex)
+        coef[np.arange(len(rows)), slots] = values
+    else:
+        coef = sps.csr_matrix((values, (np.arange(len(rows)), slots)), shape=(len(rows), size))
     return exps, coef
 
 
@@ -165,7 +166,7 @@ def _stacked_eval(x, exps, coef):
     for j, top in enumerate(exps.max(axis=0)):
         if top:
             mono *= (x[:, j : j + 1] ** np.arange(top + 1))[:, exps[:, j]]
-    return np.asarray(coef.T @ mono.T).T
+    return mono @ coef if isinstance(coef, np.ndarray) else np.asarray((coef.T @ mono.T).T)
 
 
 def newton_polish(evaluator, roots, iterations=8, dps=None):
