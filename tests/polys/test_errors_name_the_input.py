@@ -15,6 +15,7 @@ from symnum.polys import _core
 # symnum.polys re-exports the function multiplication_matrix under the module's name
 quotient = importlib.import_module("symnum.polys.quotient")
 iterative = importlib.import_module("symnum.polys.iterative")
+solve_module = importlib.import_module("symnum.polys.solve")
 
 X, Y, A = sp.symbols("x y a")
 
@@ -63,3 +64,15 @@ def test_the_null_space_route_names_the_last_degree_it_tried(cap):
     assert f"no rank gap appeared up to degree {cap} " in message and f"max_degree={cap}" in message
     profile = message.split("rank profile [")[1].split("]")[0].split(", ")
     assert len(profile) == cap + 1  # r_0..r_cap: the profile of that last degree
+
+
+def test_a_d_block_singular_in_random_coordinates_too_says_so(monkeypatch):
+    # no root at infinity detected, yet D singular in the given and in every random coordinate system tried
+    def singular(*args, **kwargs):
+        raise quotient.SingularBlockError("D is singular")
+
+    monkeypatch.setattr(solve_module, "_schur_quotient", singular)
+    monkeypatch.setattr(solve_module, "_infinite_roots", lambda t, gens: False)
+    message = "D is singular in random coordinates too: the system has roots at infinity"
+    with pytest.raises(polys.SingularBlockError, match=message):
+        polys.schur_quotient([X**2 - 1, Y**2 - 4], [X, Y], rng=0, retries=2)
