@@ -76,3 +76,14 @@ def test_a_d_block_singular_in_random_coordinates_too_says_so(monkeypatch):
     message = "D is singular in random coordinates too: the system has roots at infinity"
     with pytest.raises(polys.SingularBlockError, match=message):
         polys.schur_quotient([X**2 - 1, Y**2 - 4], [X, Y], rng=0, retries=2)
+
+
+def test_equations_given_as_python_numbers():
+    # a non-finite number is bad input, named; a nonzero finite one is an equation with no root; 0 is no
+    # equation at all
+    with pytest.raises(polys.InputError, match="equation 1 is the non-finite number inf"):
+        polys.solve_system([X - 1, float("inf")], [X])
+    with pytest.raises(polys.InconsistentSystemError, match="equation 1 is the nonzero constant 3"):
+        polys.solve_system([X**2 - 1, 3], [X])
+    sol = polys.solve_system([X**2 - 4, 0, 0.0], [X])
+    assert sorted(sol.roots[:, 0].real.round(12).tolist()) == [-2.0, 2.0]
