@@ -70,7 +70,7 @@ POLYS_FULL = [
     "tests/polys/test_solve_groebner.py::test_seeded_random_dense_systems_up_to_6_unknowns[5]",
 ]
 # The exact engine's own tests: they reach no mutated function but the systems' definitions (groebner: 90 s
-# a run for that), or need the optional msolve program (not in the job's environment).
+# a run for that), or test msolve.py's own root finding (the hand-off to it is in test_solve_groebner).
 POLYS_EXACT_ONLY = ("ring", "groebner", "triangular", "msolve_roots")
 ROOT = Path(__file__).resolve().parents[1]
 POLYS_FLOAT = ("_core", "_linalg", "resultants", "quotient", "solve", "iterative", "template", "systems")
