@@ -66,13 +66,6 @@ class BallSystem:
         self.cj = _coefficient_matrix(rows_j, index)
         self.eye = flint.acb_mat(n, n, [1 if i == j else 0 for i in range(n) for j in range(n)])
 
-    def monomials(self, x):
-        """The column m(x) of the monomials at the acb vector x."""
-        vals = []
-        for _, parent, j in self.chain:
-            vals.append(flint.acb(1) if parent < 0 else vals[parent] * x[j])
-        return flint.acb_mat(len(vals), 1, vals)
-
     def monomials_at(self, xs):
         """The monomials at k acb vectors, as the columns of a (T, k) acb_mat."""
         one = flint.acb(1)
@@ -92,11 +85,11 @@ class BallSystem:
         return _columns(self.cj * self.monomials_at(xs), self.m, self.n)
 
     def values(self, x):
-        return (self.cf * self.monomials(x)).entries()
+        return self.values_at([x])[0].entries()
 
     def jacobian(self, x):
         """J(x) as an (m, n) acb_mat."""
-        return flint.acb_mat(self.m, self.n, (self.cj * self.monomials(x)).entries())
+        return self.jacobians_at([x])[0]
 
 
 def _columns(mat, rows, cols):
@@ -155,18 +148,11 @@ def krawczyk_one(system, x, real=False, tries=4, y=None):
         y = _inverse(np.array([complex(e.mid()) for e in jac.entries()]).reshape(jac.nrows(), jac.ncols()))
     if y is None or y.shape != (n, n) or not np.all(np.isfinite(y)):
         return None
-    ymat = _point_matrix(y)
-    yf = ymat * flint.acb_mat(n, 1, system.values(xt))
-    centre = flint.acb_mat(n, 1, xt) - yf
-    step = max(abs(complex(v.mid())) for v in yf.entries())
+    ymat, centre, r = _newton_step(y, xt, flint.acb_mat(n, 1, system.values(xt)))
     rho = max(1.0, float(np.max(np.abs(mid))))
-    r = max(10.0 * step, 1e-14 * rho)
-    eye = system.eye
     for _ in range(tries):
-        box = [flint.acb(flint.arb(v.real, r), flint.arb(v.imag, r)) for v in mid]
-        around = flint.acb(flint.arb(0, r), flint.arb(0, r))  # X − x̃, the same in every coordinate
-        k = centre + (eye - ymat * system.jacobian(box)) * flint.acb_mat(n, 1, [around] * n)
-        if all(b.contains_interior(kv) for b, kv in zip(box, k.entries(), strict=True)):
+        box = _box(mid, r)
+        if _contracts(system, box, centre, ymat, system.jacobian(box), r):
             return r
         r *= 1e3
         if r > 1e-3 * rho:
@@ -225,7 +211,6 @@ def krawczyk(t, roots, real=False):
 def _first_tries(system, centres, ys):
     """:func:`krawczyk_one`'s first box at every root at once (F and J(X) for all roots in two products
     in C): the radius where the test passed, None elsewhere."""
-    n = system.n
     live = [k for k, y in enumerate(ys) if y is not None and np.all(np.isfinite(centres[k]))]
     out = [None] * len(centres)
     if not live:
@@ -235,22 +220,39 @@ def _first_tries(system, centres, ys):
     try:
         values = system.values_at(xts)
         for k, xt, fx in zip(live, xts, values, strict=True):
-            ymat = _point_matrix(ys[k])
-            yf = ymat * fx
-            step = max(abs(complex(v.mid())) for v in yf.entries())
-            rho = max(1.0, float(np.max(np.abs(centres[k]))))
-            r = max(10.0 * step, 1e-14 * rho)
-            boxes.append([flint.acb(flint.arb(v.real, r), flint.arb(v.imag, r)) for v in centres[k]])
-            tests.append((k, r, ymat, flint.acb_mat(n, 1, xt) - yf))
+            ymat, centre, r = _newton_step(ys[k], xt, fx)
+            boxes.append(_box(centres[k], r))
+            tests.append((k, r, ymat, centre))
         jacs = system.jacobians_at(boxes)
     except (ValueError, ZeroDivisionError, OverflowError):
         return out
     for (k, r, ymat, centre), box, jx in zip(tests, boxes, jacs, strict=True):
-        around = flint.acb(flint.arb(0, r), flint.arb(0, r))
-        kx = centre + (system.eye - ymat * jx) * flint.acb_mat(n, 1, [around] * n)
-        if all(b.contains_interior(v) for b, v in zip(box, kx.entries(), strict=True)):
+        if _contracts(system, box, centre, ymat, jx, r):
             out[k] = r
     return out
+
+
+def _newton_step(y, xt, fx):
+    """Y as a ball matrix, the Newton point x̃ − Y F(x̃) (in balls), and the first radius: 10 steps, at
+    least 1e-14 of the root's size."""
+    ymat = _point_matrix(y)
+    yf = ymat * fx
+    step = max(abs(complex(v.mid())) for v in yf.entries())
+    rho = max(1.0, max(abs(complex(v.mid())) for v in xt))
+    return ymat, flint.acb_mat(len(xt), 1, xt) - yf, max(10.0 * step, 1e-14 * rho)
+
+
+def _box(mid, r):
+    """The box mid ± r in the real and the imaginary part of every coordinate (mid: complex doubles)."""
+    return [flint.acb(flint.arb(v.real, r), flint.arb(v.imag, r)) for v in mid]
+
+
+def _contracts(system, box, centre, ymat, jx, r):
+    """Krawczyk's K(X) = x̃ − Y F(x̃) + (I − Y J(X))(X − x̃) lies inside the box X = x̃ ± r."""
+    n = system.n
+    around = flint.acb(flint.arb(0, r), flint.arb(0, r))  # X − x̃, the same in every coordinate
+    k = centre + (system.eye - ymat * jx) * flint.acb_mat(n, 1, [around] * n)
+    return all(b.contains_interior(v) for b, v in zip(box, k.entries(), strict=True))
 
 
 def disjoint(roots, radius):
