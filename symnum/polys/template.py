@@ -15,6 +15,7 @@ import sympy as sp
 
 from symnum import kernels
 from symnum._sympy import as_sympy
+from symnum.errors import InputError
 
 from . import _core
 from .resultants import macaulay_matrix
@@ -208,8 +209,24 @@ class SolverTemplate:
         return BatchSolutions(roots, res, np.isfinite(res) & (res <= self.tol), self.tol)
 
     def _values(self, values):
-        values = np.asarray(values, dtype=float)
-        return values.reshape(1, -1) if values.ndim == 1 else values
+        """Real parameter values (k, p) or (p,); complex ones are refused (casting them to float dropped the
+        imaginary part: the roots of another system, reported as certified)."""
+        arr = np.asarray(values)
+        if arr.dtype.kind == "c":
+            if np.any(arr.imag != 0):
+                raise InputError(
+                    f"values: the template's parameters {', '.join(map(str, self.params))} are real; "
+                    "got complex values"
+                )
+            arr = arr.real
+        try:
+            arr = arr.astype(float)
+        except (TypeError, ValueError):
+            raise InputError(
+                f"values: expected real numbers, one column per parameter ({len(self.params)}), "
+                f"got {arr.dtype}"
+            ) from None
+        return arr.reshape(1, -1) if arr.ndim == 1 else arr
 
     def _polish(self, roots, values):
         p = [v[:, None] for v in values.T]
