@@ -38,3 +38,12 @@ class InputError(SymnumError, ValueError):
         self.__dict__.setdefault("reason", message)  # a subclass may have set the bare message
         where = ":".join(str(v) for v in (path, line, column) if v is not None)
         super().__init__(f"{where}: {message}" if where else message)
+
+    @classmethod
+    def at(cls, message, path=None, line=None, column=None):
+        """This error at a place of a text (what :class:`symnum._text.TextCursor` raises).
+
+        A subclass whose constructor takes other arguments, or whose messages name no column,
+        overrides this.
+        """
+        return cls(message, path=path, line=line, column=column)

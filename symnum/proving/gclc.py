@@ -54,6 +54,7 @@ from pathlib import Path
 
 import sympy
 
+from symnum._text import TextCursor
 from symnum.errors import InputError
 
 from .corpora import corpus_path, is_corpus_name
@@ -83,6 +84,11 @@ class GclcError(InputError):
     def __init__(self, message, path="<gcl>", line=0):
         self.path, self.line, self.reason = path, line, message
         super().__init__(f"{path}:{line}: {message}")
+
+    @classmethod
+    def at(cls, message, path="<gcl>", line=0, column=None):
+        """The error at a line (what :class:`symnum._text.TextCursor` raises); GCLC errors name no column."""
+        return cls(message, path, line)
 
 
 @dataclass
@@ -128,7 +134,10 @@ _NUMBER = re.compile(r"^[-+]?(\d+(\.\d*)?|\.\d+)$")
 
 
 def _words(text):
-    return [m.group(1) for m in _WORD.finditer(text) if m.group(1).strip()]
+    cur, words = TextCursor(text), []
+    while (m := cur.match(_WORD)) is not None:
+        words.append(m.group(1))
+    return words
 
 
 def _number(text):
@@ -166,40 +175,42 @@ def ratio_number(text, max_den=1000):
 
 def parse_conjecture(text, path="<gcl>", line=0):
     """Tree of a conjecture ``{ rel args }``: tuples ``(op, *args)``, point names (str), numbers (sympy)."""
-    toks = _words(text)
-    pos = 0
+    cur = TextCursor(text, path, GclcError, line=line)
 
     def err(msg):
-        raise GclcError(f"conjecture {text.strip()!r}: {msg}", path, line)
+        cur.error(f"conjecture {text.strip()!r}: {msg}")
+
+    def peek():
+        m = cur.peek(_WORD)
+        return None if m is None else m.group(1)
+
+    def take():
+        return cur.match(_WORD).group(1)
 
     def item():
-        nonlocal pos
-        if pos >= len(toks):
+        if peek() is None:
             err("unexpected end")
-        tok = toks[pos]
-        pos += 1
+        tok = take()
         if tok == "{":
             out = body()
-            if pos >= len(toks) or toks[pos] != "}":
+            if peek() != "}":
                 err("missing '}'")
-            pos += 1
+            take()
             return out
         if tok == "}":
             err("unexpected '}'")
         return _number(tok) if _NUMBER.match(tok) else tok
 
     def body():
-        nonlocal pos
-        if pos >= len(toks):
+        tok = peek()
+        if tok is None:
             err("empty braces")
-        tok = toks[pos]
         if _NUMBER.match(tok):
-            pos += 1
+            take()
             return _number(tok)
         if tok == "{":
             return item()
-        op = tok
-        pos += 1
+        op = take()
         if op in QUANTITIES or op in RELATIONS:
             arity = QUANTITIES.get(op, RELATIONS.get(op))
             n = arity if arity is not None else (3 if op == "alg_sum_zero3" else 2)
@@ -207,13 +218,13 @@ def parse_conjecture(text, path="<gcl>", line=0):
             if arity is not None and not all(isinstance(a, str) for a in args):
                 err(f"{op} takes {arity} point names")
             return (op, *args)
-        if pos < len(toks) and toks[pos] == "}" and re.fullmatch(r"[A-Za-z_]\w*", op):
+        if peek() == "}" and re.fullmatch(r"[A-Za-z_]\w*", op):
             err(f"symbolic number {{ {op} }} (a free scalar of GCLC's algebra) is not supported")
         err(f"unknown operator {op!r}")
 
     tree = item()
-    if pos != len(toks):
-        err(f"unexpected {toks[pos]!r}")
+    if peek() is not None:
+        err(f"unexpected {peek()!r}")
     if not (isinstance(tree, tuple) and tree[0] in RELATIONS):
         err("a conjecture is a relation (equal, collinear, parallel, ...)")
     return tree

@@ -50,6 +50,7 @@ from pathlib import Path
 
 import sympy
 
+from symnum._text import TextCursor
 from symnum.errors import InputError
 
 #: Constructions of points, lines and circles, with their argument kinds (p point, l line, c circle,
@@ -112,9 +113,8 @@ PREDICATES = {
 HEADERS = ("theorem", "expect", "source", "note", "normalize", "figure")
 _FIGURE_PAIR = re.compile(r"\s*([A-Za-z_][A-Za-z_0-9']*)\s*=\s*([-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,?")
 
-_TOKEN = re.compile(
-    r"\s*(?:(?P<number>\d+(?:\.\d+)?)|(?P<name>[A-Za-z_][A-Za-z_0-9']*)|(?P<op>\*\*|[-+*/^(),=:]))"
-)
+_SPACE = re.compile(r"\s*")
+_TOKEN = re.compile(r"(?P<number>\d+(?:\.\d+)?)|(?P<name>[A-Za-z_][A-Za-z_0-9']*)|(?P<op>\*\*|[-+*/^(),=:])")
 
 
 class StatementSyntaxError(InputError):
@@ -201,18 +201,14 @@ def tokenize(text, line=1, path="<text>", start=0):
     >>> [t[1] for t in tokenize("M = midpoint(A, B)  # mid")]
     ['M', '=', 'midpoint', '(', 'A', ',', 'B', ')']
     """
-    text = text.split("#", 1)[0]
-    tokens, pos = [], start
-    while pos < len(text):
-        if text[pos:].strip() == "":
-            break
-        m = _TOKEN.match(text, pos)
-        if not m:
-            col = pos + len(text[pos:]) - len(text[pos:].lstrip()) + 1
-            raise StatementSyntaxError(f"unexpected character {text[col - 1]!r}", line, col, path)
-        kind = m.lastgroup
-        tokens.append((kind, m.group(kind), m.start(kind) + 1))
-        pos = m.end()
+    cur = TextCursor(text.split("#", 1)[0], path, StatementSyntaxError, line=line)
+    cur.advance(start)
+    tokens = []
+    while cur.match(_SPACE) and not cur.at_end():
+        m = cur.match(_TOKEN)
+        if m is None:
+            cur.error(f"unexpected character {cur.peek()!r}")
+        tokens.append((m.lastgroup, m.group(), cur.line_column(m.start())[1]))
     return tokens
 
 
@@ -377,16 +373,13 @@ def _header(st, key, value, line, column, path):
 
 def _figure_values(text, line, column, path):
     """``name=number`` pairs of a ``figure:`` header (our own number grammar; nothing evaluated)."""
-    values, pos = {}, 0
-    while pos < len(text):
-        if not text[pos:].strip():
-            break
-        m = _FIGURE_PAIR.match(text, pos)
-        if not m:
-            col = column + 1 + pos + len(text[pos:]) - len(text[pos:].lstrip())
-            raise StatementSyntaxError("figure: expected name=number pairs", line, col, path)
+    cur = TextCursor(text, path, StatementSyntaxError, line=line, column=column + 1)
+    values = {}
+    while cur.match(_SPACE) and not cur.at_end():
+        m = cur.match(_FIGURE_PAIR)
+        if m is None:
+            cur.error("figure: expected name=number pairs")
         values[m.group(1)] = float(m.group(2))
-        pos = m.end()
     return values
 
 

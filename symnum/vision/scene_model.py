@@ -29,6 +29,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from symnum._text import TextCursor
 from symnum.errors import InputError
 
 __all__ = ["SceneModelError", "Statement", "SceneModel", "parse_model", "read_model", "format_model"]
@@ -55,6 +56,11 @@ class SceneModelError(InputError):
         self.file, self.line, self.column = file, line, column
         super().__init__(f"{file}:{line}:{column}: {message}")
 
+    @classmethod
+    def at(cls, message, path=None, line=None, column=None):
+        """The error at a place of a description (what :class:`symnum._text.TextCursor` raises)."""
+        return cls(path, line, column, message)
+
 
 @dataclass(frozen=True)
 class Token:
@@ -66,18 +72,15 @@ class Token:
 
 def tokenize(text, name="<text>"):
     """Tokens of the description (names, integers, operators), with their line and column."""
-    tokens, line, start, pos = [], 1, 0, 0
-    while pos < len(text):
-        match = _TOKEN.match(text, pos)
+    cur = TextCursor(text, name, SceneModelError)
+    tokens = []
+    while not cur.at_end():
+        match = cur.match(_TOKEN)
         if match is None:
-            raise SceneModelError(name, line, pos - start + 1, f"unexpected character {text[pos]!r}")
-        kind = match.lastgroup
-        if kind == "newline":
-            line, start = line + 1, match.end()
-        elif kind not in ("space", "comment"):
-            tokens.append(Token(kind, match.group(), line, pos - start + 1))
-        pos = match.end()
-    tokens.append(Token("end", "", line, pos - start + 1))
+            cur.error(f"unexpected character {cur.peek()!r}")
+        if match.lastgroup not in ("space", "newline", "comment"):
+            tokens.append(Token(match.lastgroup, match.group(), *cur.line_column(match.start())))
+    tokens.append(Token("end", "", *cur.line_column()))
     return tokens
 
 

@@ -37,6 +37,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from symnum._text import TextCursor
 from symnum.errors import InputError
 
 from ..corpora import corpus_path, is_corpus_name
@@ -59,6 +60,11 @@ class AGSyntaxError(InputError):
     def __init__(self, message, path="<ag>", line=0):
         self.path, self.line, self.reason = str(path), line, message
         super().__init__(f"{path}:{line}: {message}")
+
+    @classmethod
+    def at(cls, message, path="<ag>", line=0, column=None):
+        """The error at a line (what :class:`symnum._text.TextCursor` raises); its messages name no column."""
+        return cls(message, path, line)
 
 
 @dataclass(frozen=True)
@@ -147,35 +153,41 @@ class Problem:
 # defs.txt
 
 
-def _calls(text, path, line, sep=","):
+def _at(path, line, text=""):
+    """A cursor over `text`, read at `line` of `path`; it raises :class:`AGSyntaxError` there."""
+    return TextCursor(text, path, AGSyntaxError, line=line)
+
+
+def _calls(text, cur, sep=","):
+    """The constructions ``name arg …`` of `text`, separated by `sep`; errors at `cur`'s line."""
     out = []
     for part in text.split(sep):
         words = part.split()
         if not words:
             continue
         if not _CALL.match(words[0]):
-            raise AGSyntaxError(f"bad construction name {words[0]!r} in {part.strip()!r}", path, line)
+            cur.error(f"bad construction name {words[0]!r} in {part.strip()!r}")
         for w in words[1:]:
             if not (_NAME.match(w) or _NUMBER.match(w)):
-                raise AGSyntaxError(f"bad word {w!r} in {part.strip()!r}", path, line)
+                cur.error(f"bad word {w!r} in {part.strip()!r}")
         out.append(Construction(words[0], tuple(words[1:])))
     return tuple(out)
 
 
-def _rely(text, path, line):
+def _rely(text, cur):
     rely = {}
     for part in text.split(","):
         if not part.strip():
             continue
         if ":" not in part:
-            raise AGSyntaxError(f"expected 'points : points', found {part.strip()!r}", path, line)
+            cur.error(f"expected 'points : points', found {part.strip()!r}")
         outs, deps = part.split(":", 1)
         for p in outs.split():
             rely[p] = tuple(deps.split())
     return rely
 
 
-def _facts(text, path, line):
+def _facts(text, cur):
     groups = []
     for part in text.split(";"):
         if not part.strip():
@@ -185,7 +197,7 @@ def _facts(text, path, line):
             pts = tuple(pts.split())
         else:
             pts, body = (), part
-        groups.append((pts, _calls(body, path, line)))
+        groups.append((pts, _calls(body, cur)))
     return tuple(groups)
 
 
@@ -199,30 +211,29 @@ def parse_defs(text, path="<defs>"):
         block = (lines[start : start + 6] + [""] * 6)[:6]
         n = start + 1
         if block[5].strip():
-            raise AGSyntaxError(f"a definition block has 5 lines then a blank one, found {block[5]!r}", path,
-                                n + 5)  # fmt: skip
+            _at(path, n + 5).error(f"a definition block has 5 lines then a blank one, found {block[5]!r}")
         head = block[0].split()
         if not head or not _CALL.match(head[0]):
-            raise AGSyntaxError(f"expected 'name args', found {block[0]!r}", path, n)
+            _at(path, n).error(f"expected 'name args', found {block[0]!r}")
         name, args = head[0], tuple(head[1:])
         if name in defs:
-            raise AGSyntaxError(f"{name!r} is defined twice (first at line {defs[name].line})", path, n)
+            _at(path, n).error(f"{name!r} is defined twice (first at line {defs[name].line})")
         if "=" not in block[2]:
-            raise AGSyntaxError(f"expected 'points = preconditions', found {block[2]!r}", path, n + 2)
-        pre = _calls(block[2].split("=", 1)[1], path, n + 2)
-        numerics = _calls(block[4], path, n + 4)
+            _at(path, n + 2).error(f"expected 'points = preconditions', found {block[2]!r}")
+        pre = _calls(block[2].split("=", 1)[1], _at(path, n + 2, block[2]))
+        numerics = _calls(block[4], _at(path, n + 4, block[4]))
         used = {a for c in numerics for a in c.args}
         unknown = sorted(used - set(args) - {a for a in used if _NUMBER.match(a)})
         if unknown:
-            raise AGSyntaxError(f"{name}: the sketch uses {unknown}, not arguments of {name}", path, n + 4)
+            _at(path, n + 4).error(f"{name}: the sketch uses {unknown}, not arguments of {name}")
         defs[name] = Definition(
             name=name,
             args=args,
             outputs=tuple(a for a in args if a not in used),
             inputs=tuple(a for a in args if a in used),
-            rely=_rely(block[1], path, n + 1),
+            rely=_rely(block[1], _at(path, n + 1, block[1])),
             preconditions=pre,
-            facts=_facts(block[3], path, n + 3),
+            facts=_facts(block[3], _at(path, n + 3, block[3])),
             numerics=numerics,
             line=n,
         )
@@ -240,101 +251,100 @@ def _read_text(path):
     try:
         data = path.read_bytes()
     except OSError as exc:
-        raise AGSyntaxError(f"cannot read: {exc.strerror or exc}", path, 0) from None
+        raise _at(path, 0).exception(f"cannot read: {exc.strerror or exc}") from None
     if b"\0" in data:
-        raise AGSyntaxError("not a text file (binary data)", path, 0)
+        _at(path, 0).error("not a text file (binary data)")
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        line = data[: exc.start].count(b"\n") + 1
-        raise AGSyntaxError("not UTF-8 text", path, line) from None
+        before = _at(path, 1, data[: exc.start].decode("utf-8"))
+        raise before.exception("not UTF-8 text", offset=len(before.text)) from None
 
 
 # ---------------------------------------------------------------------------------------------------
 # problems
 
 
-def _point(word, path, line):
+def _point(word, cur):
     """A point name, possibly ``name@x_y``: ``(name, (x, y) or None)``."""
     if "@" not in word:
         if not _NAME.match(word):
-            raise AGSyntaxError(f"bad point name {word!r}", path, line)
+            cur.error(f"bad point name {word!r}")
         return word, None
     name, _, coords = word.partition("@")
     parts = coords.split("_")
     if not _NAME.match(name) or len(parts) != 2 or not all(_FLOAT.match(p) for p in parts):
-        raise AGSyntaxError(f"bad fixed point {word!r} (expected name@x_y)", path, line)
+        cur.error(f"bad fixed point {word!r} (expected name@x_y)")
     return name, (float(parts[0]), float(parts[1]))
 
 
 def parse_clause(text, defs, path="<ag>", line=0, known=()):
     """One clause ``points = construction args, …`` with its arguments completed and checked."""
+    cur = _at(path, line, text)
     if "=" not in text:
-        raise AGSyntaxError(f"a clause is 'points = constructions', found {text.strip()!r}", path, line)
+        cur.error(f"a clause is 'points = constructions', found {text.strip()!r}")
     left, right = text.split("=", 1)
     points, fixed = [], {}
     for word in left.split():
-        name, xy = _point(word, path, line)
+        name, xy = _point(word, cur)
         if name in points:
-            raise AGSyntaxError(f"{name!r} appears twice in {left.strip()!r}", path, line)
+            cur.error(f"{name!r} appears twice in {left.strip()!r}")
         points.append(name)
         if xy is not None:
             fixed[name] = xy
     if not points:
-        raise AGSyntaxError(f"no point before '=' in {text.strip()!r}", path, line)
+        cur.error(f"no point before '=' in {text.strip()!r}")
     constructions = []
-    for call in _calls(right, path, line):
+    for call in _calls(right, cur):
         if call.name not in defs:
-            raise AGSyntaxError(f"unknown construction {call.name!r}", path, line)
+            cur.error(f"unknown construction {call.name!r}")
         d = defs[call.name]
         args = call.args
         if len(args) != len(d.args):
             if len(d.args) - len(args) != len(points):
-                raise AGSyntaxError(
-                    f"{call.name} takes {len(d.args)} arguments ({d}), {len(args)} given in {call}",
-                    path,
-                    line,
-                )
+                cur.error(f"{call.name} takes {len(d.args)} arguments ({d}), {len(args)} given in {call}")
             args = tuple(points) + args
         for want, got in zip(d.args, args, strict=True):
             if want in d.outputs and got not in points:
-                raise AGSyntaxError(f"{call.name}: output {got!r} is not a point of this clause", path, line)
+                cur.error(f"{call.name}: output {got!r} is not a point of this clause")
             if want in d.inputs and not _NUMBER.match(got) and got not in known:
                 read = (
                     f" (read as {Construction(call.name, args)}; the definition is {d})"
                     if args != call.args
                     else ""
                 )
-                raise AGSyntaxError(f"{call.name}: {got!r} is not defined before{read}", path, line)
+                cur.error(f"{call.name}: {got!r} is not defined before{read}")
         constructions.append(Construction(call.name, args))
     if not constructions:
-        raise AGSyntaxError(f"no construction after '=' in {text.strip()!r}", path, line)
+        cur.error(f"no construction after '=' in {text.strip()!r}")
     return Clause(tuple(points), tuple(constructions), fixed)
 
 
 def parse_goal(text, known, path="<ag>", line=0):
-    calls = _calls(text, path, line)
+    cur = _at(path, line, text)
+    calls = _calls(text, cur)
     if len(calls) != 1:
-        raise AGSyntaxError(f"one goal after ' ? ', found {text.strip()!r}", path, line)
+        cur.error(f"one goal after ' ? ', found {text.strip()!r}")
     goal = calls[0]
     if goal.name not in GOALS:
-        raise AGSyntaxError(f"unknown goal {goal.name!r}; known: {', '.join(GOALS)}", path, line)
+        cur.error(f"unknown goal {goal.name!r}; known: {', '.join(GOALS)}")
     arity = GOALS[goal.name]
     if arity is not None and len(goal.args) != arity:
-        raise AGSyntaxError(f"{goal.name} takes {arity} points, {len(goal.args)} given", path, line)
+        cur.error(f"{goal.name} takes {arity} points, {len(goal.args)} given")
     if arity is None and len(goal.args) < GOAL_MIN[goal.name]:
-        raise AGSyntaxError(f"{goal.name} takes at least {GOAL_MIN[goal.name]} points", path, line)
+        cur.error(f"{goal.name} takes at least {GOAL_MIN[goal.name]} points")
     for a in goal.args:
         if a not in known:
-            raise AGSyntaxError(f"goal {goal.name}: {a!r} is not a point of the problem", path, line)
+            cur.error(f"goal {goal.name}: {a!r} is not a point of the problem")
     return goal
 
 
 def parse_problem(name, text, defs, path="<ag>", line=0):
     """A :class:`Problem` from its statement line (`line`: its line number, for errors)."""
+    cur = _at(path, line, text)
     body, sep, goal = text.strip().partition(" ? ")
     if not sep:
-        raise AGSyntaxError("no goal (' ? goal' at the end of the statement)", path, line)
+        cur.error("no goal (' ? goal' at the end of the statement)")
     clauses, known = [], []
     for part in body.split(";"):
         if not part.strip():
@@ -342,7 +352,7 @@ def parse_problem(name, text, defs, path="<ag>", line=0):
         clause = parse_clause(part, defs, path, line, known)
         again = sorted(set(clause.points) & set(known))
         if again:
-            raise AGSyntaxError(f"point(s) {again} defined twice", path, line)
+            cur.error(f"point(s) {again} defined twice")
         clauses.append(clause)
         known += list(clause.points)
     return Problem(name, clauses, parse_goal(goal, set(known), path, line), text.strip(), str(path), line)
@@ -352,15 +362,16 @@ def parse_problems(text, defs, path="<ag>"):
     """Every problem of a problem file: lines in pairs (name, statement); blank lines skipped."""
     numbered = [(k, ln) for k, ln in enumerate(text.split("\n"), start=1) if ln.strip()]
     if len(numbered) % 2:
-        raise AGSyntaxError("lines come in pairs (name, statement); the last statement is missing", path,
-                            numbered[-1][0])  # fmt: skip
+        _at(path, numbered[-1][0]).error(
+            "lines come in pairs (name, statement); the last statement is missing"
+        )
     problems, names = [], set()
     for (k, name), (j, statement) in zip(numbered[::2], numbered[1::2], strict=True):
         if " ? " in name:
-            raise AGSyntaxError(f"expected a problem name, found a statement {name[:40]!r}", path, k)
+            _at(path, k).error(f"expected a problem name, found a statement {name[:40]!r}")
         name = name.strip()
         if name in names:
-            raise AGSyntaxError(f"problem {name!r} appears twice", path, k)
+            _at(path, k).error(f"problem {name!r} appears twice")
         names.add(name)
         problems.append(parse_problem(name, statement, defs, path, j))
     return problems
