@@ -34,6 +34,7 @@ import numpy as np
 import sympy as sp
 
 from symnum import kernels, polys
+from symnum.polys.newton import newton
 
 __all__ = [
     "Distances",
@@ -149,8 +150,9 @@ def multiplication_matrix(form=(1, 0, 0)):
     """M_{f0} = A − B D⁻¹ C of the 35×35 Macaulay matrix of (f_0, f_1, f_2, f_3), in the parameters.
 
     Bondyfalat 2000, (2.1), Prop. 3 and Alg. 2; f_0 = u·x with u = `form` (default x_1, as in the thesis).
-    The Macaulay matrix is built with the multiplier sets of :func:`symnum.polys.multiplier_sets`
-    (ν = 4, |E_i| = 8, 8, 9, 10) and its Schur complement computed once over the field Q(p, q, r, a, b, c).
+    The Macaulay matrix is :func:`symnum.polys.macaulay_matrix` with the parameters kept symbolic (ν = 4,
+    |E_i| = 8, 8, 9, 10) and its Schur complement :func:`symnum.polys.multiplication_matrix`, computed once
+    over the field Q(p, q, r, a, b, c).
 
     Returns
     -------
@@ -169,39 +171,12 @@ def multiplication_matrix(form=(1, 0, 0)):
     >>> M[0, 3]  # x1·x1 = x1²: its constant coordinate modulo (f1, f2, f3)
     -(a**2 - b**2 - c**2)/2
     """
-    from sympy.polys.matrices import DomainMatrix
-
     system, gens = polys.systems.p3p()
-    params = polys.systems.P3P_PARAMS
-    s, basis = _symbolic_macaulay(system, gens, [sp.Rational(u) for u in form])
-    d = len(basis)
-    dm = DomainMatrix.from_Matrix(s).convert_to(sp.QQ.frac_field(*params))
-    a, b, c, dd = dm[:d, :d], dm[:d, d:], dm[d:, :d], dm[d:, d:]
-    m = (a - b * dd.lu_solve(c)).to_Matrix()
-    return m.applyfunc(sp.factor), basis, s.shape[0]
-
-
-def _symbolic_macaulay(system, gens, form):
-    """The Macaulay matrix S of (f_0 = form·x, f_1..f_n) with symbolic coefficients (§1.2.3, Def. 3)."""
-    n = len(gens)
-    ps = [sp.Poly(f, *gens) for f in system]
-    degrees = (1, *(p.total_degree() for p in ps))
-    nu = sum(k - 1 for k in degrees) + 1
-    sets = polys.multiplier_sets(degrees, nu)
-    cols = [(i, a) for i, e in enumerate(sets) for a in e]
-
-    def add(u, v):
-        return tuple(x + y for x, y in zip(u, v, strict=True))
-
-    lead = [tuple(degrees[i] if k == i - 1 else 0 for k in range(n)) for i in range(n + 1)]
-    rows = list(sets[0]) + [add(a, lead[i]) for i, a in cols[len(sets[0]) :]]
-    index = {m: k for k, m in enumerate(rows)}
-    s = sp.zeros(len(rows), len(cols))
-    f0 = [(tuple(int(k == i) for k in range(n)), u) for i, u in enumerate(form) if u != 0]
-    for j, (i, a) in enumerate(cols):
-        for m, c in f0 if i == 0 else ps[i - 1].terms():
-            s[index[add(m, a)], j] += c
-    return s, list(sets[0])
+    f0 = sum(sp.Rational(u) * x for u, x in zip(form, gens, strict=True))
+    mac = polys.macaulay_matrix(system, gens, f0=f0, params=polys.systems.P3P_PARAMS)
+    # the Schur complement over Q(p, q, r, a, b, c): D⁻¹C by one exact solve (symnum.polys, Prop. 3)
+    m = polys.multiplication_matrix(mac)
+    return m.applyfunc(sp.factor), list(mac.basis), mac.size
 
 
 @functools.lru_cache(maxsize=2)
@@ -376,28 +351,52 @@ def _equations(l1, l2, l3, a2, b2, c2, p, q, r):
     )
 
 
-def _gauss_newton(l1, l2, l3, a2, b2, c2, p, q, r, steps=3):
-    """Newton steps on (2.1) with the 3×3 Jacobian solved in closed form; the result is kept only where it
-    lowers the residual of the start, so a polished root never gets worse. Returns (l1, l2, l3, relative
-    residual)."""
+def _newton_correction(dist, par, f=None):
+    """The Newton step J⁻¹ f of (2.1) at dist = (PA, PB, PC) (3, M), the 3×3 Jacobian solved in closed form.
+
+    Jacobian rows ∂f1 = (j11, j12, 0), ∂f2 = (j21, 0, j23), ∂f3 = (0, j32, j33), written by halves. `f`:
+    the values of (2.1) at dist if the caller has them (:func:`_equations`), else they are computed from
+    the Jacobian's products."""
+    a2, b2, c2, p, q, r = par
+    l1, l2, l3 = dist
     with np.errstate(all="ignore"):  # candidates may hold inf/NaN: they fail the residual test later
-        f1, f2, f3 = start = _equations(l1, l2, l3, a2, b2, c2, p, q, r)
-        n1, n2, n3 = l1, l2, l3
-        for _ in range(steps):
-            # Jacobian rows: ∂f1 = (j11, j12, 0), ∂f2 = (j21, 0, j23), ∂f3 = (0, j32, j33)
-            j11, j12 = 2 * (n1 - p * n2), 2 * (n2 - p * n1)
-            j21, j23 = 2 * (n1 - q * n3), 2 * (n3 - q * n1)
-            j32, j33 = 2 * (n2 - r * n3), 2 * (n3 - r * n2)
-            inv = 1 / (-j11 * j23 * j32 - j12 * j21 * j33)
-            n1, n2, n3 = (
-                n1 - (-j23 * j32 * f1 - j12 * j33 * f2 + j12 * j23 * f3) * inv,
-                n2 - (-j21 * j33 * f1 + j11 * j33 * f2 - j11 * j23 * f3) * inv,
-                n3 - (j21 * j32 * f1 - j11 * j32 * f2 - j12 * j21 * f3) * inv,
-            )
-            f1, f2, f3 = _equations(n1, n2, n3, a2, b2, c2, p, q, r)
-        better = np.abs(f1) + np.abs(f2) + np.abs(f3) < np.abs(start[0]) + np.abs(start[1]) + np.abs(start[2])
-        l1, l2, l3 = np.where(better, n1, l1), np.where(better, n2, l2), np.where(better, n3, l3)
-        f1, f2, f3 = (np.where(better, f, g) for f, g in zip((f1, f2, f3), start, strict=True))
+        j11, j12 = l1 - p * l2, l2 - p * l1  # halves of the Jacobian entries
+        j21, j23 = l1 - q * l3, l3 - q * l1
+        j32, j33 = l2 - r * l3, l3 - r * l2
+        if f is None:  # (2.1) through the same products: f1 = l1 (l1 − p l2) + l2 (l2 − p l1) − c², ...
+            f = l1 * j11 + l2 * j12 - c2, l1 * j21 + l3 * j23 - b2, l2 * j32 + l3 * j33 - a2
+        f1, f2, f3 = f
+        inv = 0.5 / (-j11 * j23 * j32 - j12 * j21 * j33)
+        out = np.empty((3,) + np.shape(inv), dtype=np.result_type(inv))
+        np.multiply(-j23 * j32 * f1 - j12 * j33 * f2 + j12 * j23 * f3, inv, out=out[0])
+        np.multiply(-j21 * j33 * f1 + j11 * j33 * f2 - j11 * j23 * f3, inv, out=out[1])
+        np.multiply(j21 * j32 * f1 - j11 * j32 * f2 - j12 * j21 * f3, inv, out=out[2])
+    return out
+
+
+def _newton_step(dist, par):
+    """One Newton step on (2.1), in place on dist = (PA, PB, PC) of shape (3, M)."""
+    dist -= _newton_correction(dist, par)
+
+
+def _polish(l1, l2, l3, a2, b2, c2, p, q, r, steps=3):
+    """`steps` Newton steps on (2.1) (:func:`symnum.polys.newton.newton`, closed-form step); the end point
+    is kept only where it lowers the residual of the start, so a polished root never gets worse. Returns
+    (l1, l2, l3, relative residual)."""
+    par = (a2, b2, c2, p, q, r)
+
+    def size(dist):
+        return sum(np.abs(f) for f in _equations(*dist, *par))
+
+    start = np.array(np.broadcast_arrays(l1, l2, l3), dtype=np.result_type(l1, l2, l3, float))
+
+    def step(dist):
+        return _newton_correction(dist, par, _equations(*dist, *par))
+
+    dist, _, _ = newton(start, step, size, steps, keep="last", axis=0)
+    l1, l2, l3 = dist
+    with np.errstate(all="ignore"):
+        f1, f2, f3 = _equations(l1, l2, l3, *par)
         res = np.maximum(np.maximum(np.abs(f1) / c2, np.abs(f2) / b2), np.abs(f3) / a2)
     return l1, l2, l3, res
 
@@ -455,18 +454,18 @@ def _solve_flat(a2, b2, c2, p, q, r, method, tol, sort=True):
         par = [v[inst] for v in vals]
         # Lambda Twist's roots are already close: one Newton step, then two more only where the residual
         # is not yet at rounding level (a residual just under `tol` can still fail the pose check)
-        l1, l2, l3, res = _gauss_newton(l1, l2, l3, *par, steps=1)
+        l1, l2, l3, res = _polish(l1, l2, l3, *par, steps=1)
         with np.errstate(invalid="ignore"):
             again = np.nonzero(~(res <= POLISHED))[0]
         if len(again):
-            sub = _gauss_newton(l1[again], l2[again], l3[again], *(v[again] for v in par), steps=2)
+            sub = _polish(l1[again], l2[again], l3[again], *(v[again] for v in par), steps=2)
             l1[again], l2[again], l3[again], res[again] = sub
     else:
         lam, mask = _macaulay(*vals)
         inst, slot = np.nonzero(mask & ok[:, None])
         lam = lam[inst, slot].real
         par = [v[inst] for v in vals]
-        l1, l2, l3, res = _gauss_newton(lam[:, 0], lam[:, 1], lam[:, 2], *par, steps=3)
+        l1, l2, l3, res = _polish(lam[:, 0], lam[:, 1], lam[:, 2], *par, steps=3)
     with np.errstate(invalid="ignore"):
         keep = (res <= tol) & (l1 > 0) & (l2 > 0) & (l3 > 0)
     inst, l1, l2, l3, res = inst[keep], l1[keep], l2[keep], l3[keep], res[keep]
@@ -775,22 +774,6 @@ def _poses_fast(world, y, tol, R, T, res, mask, code):
     code[unverifiable] = UNVERIFIABLE
 
 
-def _newton_step(dist, par):
-    """One Newton step on (2.1), in place on dist = (PA, PB, PC) of shape (3, M)."""
-    a2, b2, c2, p, q, r = par
-    l1, l2, l3 = dist
-    with np.errstate(all="ignore"):
-        j11, j12 = l1 - p * l2, l2 - p * l1  # halves of the Jacobian entries
-        j21, j23 = l1 - q * l3, l3 - q * l1
-        j32, j33 = l2 - r * l3, l3 - r * l2
-        # (2.1) through the same products: f1 = l1 (l1 − p l2) + l2 (l2 − p l1) − c², ...
-        f1, f2, f3 = l1 * j11 + l2 * j12 - c2, l1 * j21 + l3 * j23 - b2, l2 * j32 + l3 * j33 - a2
-        inv = 0.5 / (-j11 * j23 * j32 - j12 * j21 * j33)
-        l1 -= (-j23 * j32 * f1 - j12 * j33 * f2 + j12 * j23 * f3) * inv
-        l2 -= (-j21 * j33 * f1 + j11 * j33 * f2 - j11 * j23 * f3) * inv
-        l3 -= (j21 * j32 * f1 - j11 * j32 * f2 - j12 * j21 * f3) * inv
-
-
 def _pose_and_bound(dist, g):
     """R = Y X⁻¹ (Lambda Twist), t = λ_1 y_1 − R X_1, and an upper bound of :func:`pose_residuals` at
     (R, t), up to the rounding of R X_i + t (of order ε (|X_i| + |t|) / λ_i, :func:`_rounding_bound`).
@@ -868,7 +851,7 @@ def _cross_into(u, v, out):
 def _retry(dist, g, inst, tol):
     """The full polish for candidates that failed the quick check: three Newton steps kept where they
     lower the residual, the (2.1) residual test, R with a polar step, and the exact constraint check."""
-    l1, l2, l3, res = _gauss_newton(*dist, *g[_PAR], steps=3)
+    l1, l2, l3, res = _polish(*dist, *g[_PAR], steps=3)
     with np.errstate(invalid="ignore"):
         keep = (res <= 1e-8) & (l1 > 0) & (l2 > 0) & (l3 > 0)
     g, inst = g[:, keep], inst[keep]
@@ -1119,7 +1102,7 @@ def h_function(a, b, c, alpha, beta, gamma):
     a2, b2, c2, p, q, r = (v.reshape(-1) for v in _params(a, b, c, alpha, beta, gamma))
     lam, _ = _macaulay(a2, b2, c2, p, q, r)
     par = [v[:, None] for v in (a2, b2, c2, p, q, r)]
-    lam = np.stack(_gauss_newton(lam[..., 0], lam[..., 1], lam[..., 2], *par)[:3], axis=-1)
+    lam = np.stack(_polish(lam[..., 0], lam[..., 1], lam[..., 2], *par)[:3], axis=-1)
     shape = np.broadcast(np.asarray(a), np.asarray(alpha), np.asarray(beta)).shape
     al, be, ga = (np.broadcast_to(v, shape).reshape(-1)[:, None] for v in (alpha, beta, gamma))
     dj = jacobian_det(lam, al, be, ga)
@@ -1197,7 +1180,7 @@ def complex_roots(a, b, c, alpha, beta, gamma):
     flat = [v.reshape(-1) for v in (a2, b2, c2, p, q, r)]
     lam, _ = _macaulay(*flat)
     par = [v[:, None] for v in flat]
-    lam = np.stack(_gauss_newton(lam[..., 0], lam[..., 1], lam[..., 2], *par)[:3], axis=-1)
+    lam = np.stack(_polish(lam[..., 0], lam[..., 1], lam[..., 2], *par)[:3], axis=-1)
     return np.concatenate([lam, -lam], axis=1).reshape(shape + (8, 3))
 
 
