@@ -66,7 +66,8 @@ def test_valid_poses_satisfy_the_constraints(scene, method):
     Rs, ts, mask = out
     viol = p3p.pose_residuals(Rs, ts, world, y)
     assert np.all(viol[mask] <= 1e-9), (kind, viol[mask])
-    # the stated residual bounds the violation, up to the rounding of R X_i + t (p3p._pose_and_bound)
+    # the stated residual bounds the violation, up to the rounding of R X_i + t
+    # (symnum.vision._p3p_poses._pose_and_bound)
     assert np.all(out.residual[mask] >= viol[mask] - 1e-13)
     assert np.all(np.isnan(Rs[~mask])) and np.all(np.isnan(ts[~mask]))
     assert all(str(why) == "" for why in out.reason[mask])

@@ -10,7 +10,7 @@ import pytest
 import sympy as sp
 
 from symnum import polys
-from symnum.vision import p3p
+from symnum.vision import _p3p_poses, p3p
 
 SET1 = (150, 140, 170, *np.radians([30, 30, 45]))
 SET2 = (150, 140, 170, *np.radians([40, 39, 45]))
@@ -234,21 +234,21 @@ def test_check8_D_singular_exactly_on_diamond():
 
 
 def _fast_candidates(n, seed, noise):
-    """Lambda Twist candidates of the fast pose path, gathered as in p3p._poses_fast, with relative noise
-    on the distances (so that most violate the constraints)."""
+    """Lambda Twist candidates of the fast pose path, gathered as in _p3p_poses._poses_fast, with relative
+    noise on the distances (so that most violate the constraints)."""
     world, y, _, _ = p3p.random_instances(n, seed)
     captured = {}
-    original = p3p._pose_and_bound
+    original = _p3p_poses._pose_and_bound
 
     def spy(dist, g):
         captured["dist"], captured["g"] = dist.copy(), g.copy()
         return original(dist, g)
 
-    p3p._pose_and_bound = spy
+    _p3p_poses._pose_and_bound = spy
     try:
         p3p.poses(world, y)
     finally:
-        p3p._pose_and_bound = original
+        _p3p_poses._pose_and_bound = original
     dist, g = captured["dist"], captured["g"]
     dist *= 1 + noise * np.random.default_rng(seed).standard_normal(dist.shape)
     return dist, g
@@ -259,9 +259,9 @@ def test_fast_bound_is_an_upper_bound_of_the_violation():
     violates the constraints by more than the tolerance)."""
     for noise in (0.0, 1e-9, 1e-6, 1e-3):
         dist, g = _fast_candidates(2000, 4, noise)
-        rot, t, bound = p3p._pose_and_bound(dist, g)
+        rot, t, bound = _p3p_poses._pose_and_bound(dist, g)
         m = dist.shape[1]
-        d, x1, yk = g[p3p._D].reshape(2, 3, m), g[p3p._X1], g[p3p._Y].reshape(3, 3, m)
+        d, x1, yk = g[_p3p_poses._D].reshape(2, 3, m), g[_p3p_poses._X1], g[_p3p_poses._Y].reshape(3, 3, m)
         world = np.stack([x1, x1 - d[0], x1 - d[1]]).transpose(2, 0, 1)  # (M, 3 points, 3)
         viol = p3p.pose_residuals(rot.T.reshape(m, 3, 3), t.T, world, yk.transpose(2, 0, 1))
         small = bound < 0.5  # where the bound claims the pose is (nearly) valid
@@ -275,7 +275,7 @@ def test_fast_bound_is_an_upper_bound_of_the_violation():
 def test_fast_retry_path_keeps_the_guarantees(monkeypatch):
     """Without the Newton step most candidates fail the cheap check and take the full polish: the true
     pose is still found and no returned pose violates the constraints."""
-    monkeypatch.setattr(p3p, "_newton_step", lambda dist, par: None)
+    monkeypatch.setattr(_p3p_poses, "_newton_step", lambda dist, par: None)
     world, y, R, t = p3p.random_instances(5000, 6)
     found, viol = _pose_success("fast", world, y, R, t)
     assert found >= 0.999 and viol <= 1e-8
