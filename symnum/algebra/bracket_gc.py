@@ -39,6 +39,7 @@ import sympy
 
 from symnum import kernels
 from symnum.algebra.brackets import (
+    BracketKernel,
     BracketPolynomial,
     _split,
     bracket,
@@ -252,22 +253,7 @@ class GCExpression:
         names = set().union(*(set(e) for e in self.terms), *(c.points() for c in self.terms.values()))
         point_names = tuple(point_names or sorted(names, key=point_key))
         symbols = {n: sympy.symbols(f"p{i}_0:{self.rank}") for i, n in enumerate(point_names)}
-        kernel = kernels.compile(self.plucker(symbols), [s for n in point_names for s in symbols[n]])
-        d = self.rank
-
-        def evaluate(*arrays):
-            import numpy as np
-
-            columns = []
-            for a in arrays:
-                a = np.asarray(a)
-                if a.shape[-1:] != (d,):
-                    raise ValueError(f"each point needs a last axis of length {d}, got shape {a.shape}")
-                columns.extend(np.ascontiguousarray(np.moveaxis(a, -1, 0)))
-            return kernel(*columns)
-
-        evaluate.points = point_names
-        return evaluate
+        return BracketKernel(self, point_names, kernels.compile(self.plucker(symbols), inputs=symbols))
 
 
 def point(name, rank=3):

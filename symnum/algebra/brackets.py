@@ -649,19 +649,20 @@ def to_sympy(p, symbols, metric=None, H=None):
 
 
 class BracketKernel:
-    """A bracket polynomial compiled to a batched numpy function of point coordinates.
+    """A bracket polynomial (or an extensor's Plücker coordinates) compiled to a batched numpy function of
+    point coordinates.
 
     Call it with one array of shape ``batch + (rank,)`` per point (in :attr:`points` order), or with one
     dict ``name -> array``; it returns an array of shape ``batch`` (float64, complex128 when a coefficient
-    or a constant point is complex).
+    or a constant point is complex), ``batch + (n,)`` for Plücker coordinates.
 
     Attributes
     ----------
-    polynomial : BracketPolynomial
+    polynomial : BracketPolynomial or Extensor
     points : tuple of str
         The argument order.
     kernel : symnum.kernels.Kernel
-        The generated kernel (one scalar argument per coordinate).
+        The generated kernel, one shaped input ``(rank,)`` per point.
     """
 
     def __init__(self, polynomial, points, kernel):
@@ -676,17 +677,7 @@ class BracketKernel:
                 arrays = [arrays[0][name] for name in self.points]
             except KeyError as err:
                 raise KeyError(f"no coordinates for point {err.args[0]!r}") from None
-        if len(arrays) != len(self.points):
-            raise TypeError(f"expected {len(self.points)} point arrays ({', '.join(self.points)})")
-        d = self.polynomial.rank
-        columns = []
-        for name, a in zip(self.points, arrays, strict=True):
-            a = np.asarray(a)
-            if a.shape[-1:] != (d,):
-                raise ValueError(f"point {name}: last axis must have length {d}, got shape {a.shape}")
-            # One contiguous copy per coordinate lets the kernel work block by block (kernels.CHUNK).
-            columns.extend(np.ascontiguousarray(np.moveaxis(a, -1, 0)))
-        return self.kernel(*columns)
+        return self.kernel(*arrays)
 
 
 def compile_polynomial(p, points=None, constants=None, metric=None, H=None, cse=True):
@@ -726,5 +717,4 @@ def compile_polynomial(p, points=None, constants=None, metric=None, H=None, cse=
     if missing:
         raise ValueError(f"points {sorted(missing, key=point_key)} are neither arguments nor constants")
     expr = to_sympy(p, coords, metric=metric, H=H)
-    args = [s for name in points for s in symbols[name]]
-    return BracketKernel(p, points, kernels.compile(expr, args, cse=cse))
+    return BracketKernel(p, points, kernels.compile(expr, inputs=symbols, cse=cse))

@@ -15,9 +15,16 @@ Examples
 >>> values = bracket(*np.moveaxis(points.reshape(1000, 9), -1, 0))
 >>> values.shape, bool(np.allclose(values, np.linalg.det(points)))
 ((1000,), True)
+
+The same kernel with one shaped, batch-first input (checked and flattened at the kernel's door):
+
+>>> bracket = kernels.compile(a.det(), inputs={"points": a})
+>>> bool(np.allclose(bracket(points), np.linalg.det(points)))
+True
 """
 
 from .cache import cache_dir, cache_info, clear_cache
+from .inputs import input_symbols
 from .kernel import Kernel, compile
 
-__all__ = ["compile", "Kernel", "clear_cache", "cache_info", "cache_dir"]
+__all__ = ["compile", "Kernel", "input_symbols", "clear_cache", "cache_info", "cache_dir"]

@@ -10,6 +10,7 @@ from sympy.printing.codeprinter import PrintMethodNotImplementedError
 
 from . import cache as _cache
 from .codegen import FUNCTION_NAME, generate_source
+from .inputs import InputSpec
 
 BACKENDS = ("numpy", "mpmath")
 DEFAULT_DPS = 50
@@ -21,14 +22,18 @@ class Kernel:
     """A compiled, batched evaluator of sympy expressions; build it with :func:`compile`.
 
     Calling it with one numeric argument per symbol of ``args`` returns one array of shape
-    ``batch + shape``, where ``batch`` is the broadcast shape of the arguments.
+    ``batch + shape``, where ``batch`` is the broadcast shape of the arguments. A kernel compiled with
+    ``inputs`` is called instead with one batch-first array per input (by position or by name), of shape
+    ``batch_i + inputs.shapes[i]``; ``batch`` is then the broadcast shape of the ``batch_i``.
 
     Attributes
     ----------
     exprs : sympy.Expr, tuple of sympy.Expr or sympy.ImmutableMatrix
         What the kernel evaluates.
     args : tuple of sympy.Symbol
-        Its parameters, in call order.
+        Its flat parameters, in call order (the generated function's).
+    inputs : symnum.kernels.inputs.InputSpec or None
+        The shaped inputs it is called with, when compiled with ``inputs``.
     shape : tuple of int
         Shape of one evaluation: ``()``, ``(n,)`` or ``(m, k)``.
     backend : {"numpy", "mpmath"}
@@ -55,15 +60,24 @@ class Kernel:
     def __init__(self, exprs, args, shape, backend, source, key, is_complex, dps=None):
         self.exprs, self.args, self.shape, self.backend = exprs, tuple(args), tuple(shape), backend
         self.source, self.key, self.is_complex, self.dps = source, key, is_complex, dps
+        self.inputs = None
         self._fn = _load_function(source, key)
         self._size = int(np.prod(self.shape, dtype=int))
 
     def __repr__(self):
-        names = ", ".join(s.name for s in self.args)
+        names = ", ".join(s.name for s in self.args) if self.inputs is None else repr(self.inputs)
         return f"Kernel(({names}) -> shape {self.shape}, backend={self.backend!r}, key={self.key[:12]}...)"
 
-    def __call__(self, *values):
-        """Evaluate on numeric arguments broadcast over their leading batch axes."""
+    def __call__(self, *values, **named):
+        """Evaluate on numeric arguments (or shaped inputs) broadcast over their leading batch axes."""
+        if self.inputs is not None:
+            arrays = self.inputs.arrays(values, named)
+            if self.backend == "mpmath":
+                return self._call_mpmath(self.inputs.columns(arrays))
+            complex_in = self.is_complex or any(np.iscomplexobj(a) for a in arrays)
+            return self._call_numpy(self.inputs.columns(arrays, np.complex128 if complex_in else np.float64))
+        if named:
+            raise TypeError(f"kernel arguments are positional; {', '.join(named)} given by name")
         if len(values) != len(self.args):
             names = ", ".join(s.name for s in self.args)
             raise TypeError(f"kernel({names}) takes {len(self.args)} arguments, {len(values)} given")
@@ -124,11 +138,13 @@ class Kernel:
             shapes = ", ".join(f"{s.name}: {a.shape}" for s, a in zip(self.args, arrays, strict=True))
             raise ValueError(f"argument shapes do not broadcast ({shapes})") from None
 
-    def _with_dps(self, dps):
-        if self.backend != "mpmath" or dps == self.dps:
+    def _with(self, dps, inputs):
+        """This kernel at `dps` digits and called with shaped `inputs` (the cached one is left as it is)."""
+        dps = dps if self.backend == "mpmath" else None
+        if dps == self.dps and inputs is self.inputs:
             return self
         clone = object.__new__(Kernel)
-        clone.__dict__.update(self.__dict__, dps=dps)
+        clone.__dict__.update(self.__dict__, dps=dps, inputs=inputs)
         return clone
 
 
@@ -155,16 +171,24 @@ def _load_function(source, key):
     return namespace[FUNCTION_NAME]
 
 
-def compile(exprs, args, *, backend="numpy", cse=True, dps=None, cache=True, disk_cache=None):
+def compile(
+    exprs, args=None, *, inputs=None, backend="numpy", cse=True, dps=None, cache=True, disk_cache=None
+):
     """Turn sympy expressions into a batched numeric :class:`Kernel`: symbolic once, numeric many times.
 
     Parameters
     ----------
-    exprs : sympy.Expr, list or tuple of sympy.Expr, or sympy.Matrix
+    exprs : sympy.Expr, list or tuple of sympy.Expr, sympy.Matrix, or callable
         What to evaluate; one call returns ``batch``, ``batch + (n,)`` or ``batch + (m, k)`` values.
-        Python ints and floats are accepted as constant entries.
+        Python ints and floats are accepted as constant entries. With ``inputs``, a callable is called
+        once with each input's symbols (in order) and returns the expressions.
     args : sympy.Symbol or sequence of sympy.Symbol
-        The kernel's parameters, in call order; every free symbol of ``exprs`` must be one of them.
+        The kernel's flat parameters, in call order; every free symbol of ``exprs`` must be one of them.
+    inputs : dict, optional
+        Instead of ``args``, shaped inputs: ``name -> symbols`` (a sympy Symbol, a Matrix — a column
+        ``n×1`` is a vector of shape ``(n,)`` — an Array, or a (nested) list of symbols) or ``name ->
+        shape tuple`` (symbols then made by :func:`symnum.kernels.input_symbols`: ``P_i_j``). The kernel
+        is called with one batch-first array per input, checked against its trailing shape.
     backend : {"numpy", "mpmath"}
         ``"numpy"``: straight-line vectorised numpy code, float64 (complex128 when an input or the
         expression is complex). ``"mpmath"``: an object array of mpmath numbers at ``dps`` digits.
@@ -185,7 +209,8 @@ def compile(exprs, args, *, backend="numpy", cse=True, dps=None, cache=True, dis
     Raises
     ------
     TypeError
-        If ``exprs`` or ``args`` are not sympy objects (strings are never parsed).
+        If ``exprs`` or ``args`` are not sympy objects (strings are never parsed), or both or neither of
+        ``args`` and ``inputs`` are given.
     ValueError
         If ``exprs`` has free symbols missing from ``args``, ``args`` repeats a symbol, an entry contains
         ``zoo`` (sympy's complex infinity, e.g. from ``1/0``), or an option is bad.
@@ -207,19 +232,37 @@ def compile(exprs, args, *, backend="numpy", cse=True, dps=None, cache=True, dis
     >>> value = compile(sympy.pi * x, [x], backend="mpmath", dps=30)(1)
     >>> value.shape, mpmath.nstr(value[()], 30)
     ((), '3.14159265358979323846264338328')
+
+    Shaped, batch-first inputs: ``P`` a camera (3, 4), ``a`` a homogeneous point (4,).
+
+    >>> project = compile(lambda P, a: list(P * a), inputs={"P": (3, 4), "a": (4,)})
+    >>> cameras = np.random.default_rng(1).standard_normal((5, 3, 4))
+    >>> bool(np.allclose(project(cameras, [1.0, 2, 3, 1]), cameras @ [1.0, 2, 3, 1]))
+    True
+    >>> project(cameras, [1.0, 2, 3])
+    Traceback (most recent call last):
+    ...
+    ValueError: input 'a': expected an array of shape batch + (4,), got shape (3,)
     """
     if backend not in BACKENDS:
         raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
     if backend == "numpy" and dps is not None:
         raise ValueError("dps applies to backend='mpmath' only")
     dps = (DEFAULT_DPS if dps is None else int(dps)) if backend == "mpmath" else None
+    if (args is None) == (inputs is None):
+        raise TypeError("compile takes either args (flat symbols) or inputs (shaped), exactly one of them")
+    if inputs is not None:
+        inputs = InputSpec(inputs)
+        args = inputs.args
+        if callable(exprs) and not isinstance(exprs, sympy.Basic):
+            exprs = exprs(*inputs.symbols)
     exprs, entries, shape = _normalize_exprs(exprs)
     args = _normalize_args(args)
     _check_free_symbols(entries, args)
     _check_finite_constants(entries)
     key = _cache.cache_key(backend, cse, sympy.srepr(exprs), sympy.srepr(args))
     if cache and (kernel := _cache.memory_get(key)) is not None:
-        return kernel._with_dps(dps)
+        return kernel._with(dps, inputs)
     directory = _cache.disk_directory(disk_cache) if cache else None
     source = _cache.read_source(directory, key) if directory is not None else None
     if source is None:
@@ -230,7 +273,7 @@ def compile(exprs, args, *, backend="numpy", cse=True, dps=None, cache=True, dis
     kernel = Kernel(exprs, args, shape, backend, source, key, is_complex, dps)
     if cache:
         _cache.memory_put(key, kernel)
-    return kernel
+    return kernel._with(dps, inputs)
 
 
 def _generate(entries, args, shape, backend, cse):

@@ -93,7 +93,8 @@ class SolverTemplate:
                 self.coefficients.append(v)
             positions.append((r, delta + c, k))
         self.positions = np.array(sorted(positions), dtype=np.int64).reshape(-1, 3)
-        self.fill = kernels.compile(self.coefficients, list(params))  # the compiled fill-in
+        by_params = {"values": list(params)}  # kernels of one (batch, p) array of parameter values
+        self.fill = kernels.compile(self.coefficients, inputs=by_params)  # the compiled fill-in
         index = {m: k for k, m in enumerate(mac.rows)}
         self.cblocks = np.zeros((n, self.size, delta))  # the f_0-columns of f_0 = x_i
         for i in range(n):
@@ -104,17 +105,18 @@ class SolverTemplate:
         if symbolic is True and self.multiplication is None:
             raise ValueError("the symbolic Schur complement failed (D singular over Q(params)?)")
         if self.multiplication is not None:
-            self.mult_kernel = kernels.compile(sp.Matrix.vstack(*self.multiplication), list(params))
+            self.mult_kernel = kernels.compile(sp.Matrix.vstack(*self.multiplication), inputs=by_params)
         rng = np.random.default_rng(rng)
         # A real f_0 suffices for the eigenvectors (conjugate roots have conjugate, distinct f_0 values) and
         # keeps the batched eig real, several times cheaper than a complex one.
         self.form = rng.standard_normal(n + 1)
         exprs = [p.as_expr() for p in polys]
-        self.values = kernels.compile(exprs, list(gens) + list(params))
-        self.jacobian = kernels.compile(sp.Matrix(exprs).jacobian(list(gens)), list(gens) + list(params))
+        at_roots = {"roots": list(gens), "values": list(params)}
+        self.values = kernels.compile(exprs, inputs=at_roots)
+        self.jacobian = kernels.compile(sp.Matrix(exprs).jacobian(list(gens)), inputs=at_roots)
         self._term_coeffs = [[as_sympy(c) for c in p.coeffs()] for p in polys]
         self._term_degrees = [np.array([sum(m) for m in p.monoms()]) for p in polys]
-        self.abs_coeffs = kernels.compile([c for cs in self._term_coeffs for c in cs], list(params))
+        self.abs_coeffs = kernels.compile([c for cs in self._term_coeffs for c in cs], inputs=by_params)
 
     def _symbolic_schur(self, max_unknowns=60, max_ops=200_000):
         """M_{x_i} = A_i − B D⁻¹ C_i over the field Q(params) (Prop. 3), or None when it is not cheap:
@@ -155,7 +157,7 @@ class SolverTemplate:
         """The batch of Macaulay matrices S of (f_0 = x_1, f_1..f_n), shape (batch, N, N), for parameter
         values (batch, p); rows and columns as :attr:`macaulay`."""
         values = self._values(values)
-        coeffs = np.asarray(self.fill(*values.T)).reshape(len(values), -1)
+        coeffs = np.asarray(self.fill(values)).reshape(len(values), -1)
         s = np.zeros((len(values), self.size, self.size), dtype=coeffs.dtype)
         s[:, :, : self.delta] = self.cblocks[0]
         r, c, k = self.positions.T
@@ -177,7 +179,7 @@ class SolverTemplate:
         n, d = len(self.gens), self.delta
         if self.multiplication is not None:
             with np.errstate(all="ignore"):
-                return self.mult_kernel(*values.T).reshape(len(values), n, d, d)
+                return self.mult_kernel(values).reshape(len(values), n, d, d)
         s = self.matrices(values)
         b, dd = s[:, :d, d:], s[:, d:, d:]
         rhs = np.concatenate(list(self.cblocks[:, d:, :]), axis=1)  # (N−δ, nδ), the same for every instance
@@ -229,10 +231,9 @@ class SolverTemplate:
         return arr.reshape(1, -1) if arr.ndim == 1 else arr
 
     def _polish(self, roots, values):
-        p = [v[:, None] for v in values.T]
+        p = values[:, None, :]  # the same parameters for each root of an instance
         for _ in range(self.newton):
-            args = [roots[..., i] for i in range(roots.shape[-1])] + p
-            f, j = self.values(*args), self.jacobian(*args)
+            f, j = self.values(roots, p), self.jacobian(roots, p)
             with np.errstate(all="ignore"):
                 try:
                     step = np.linalg.solve(j, f[..., None])[..., 0]
@@ -242,9 +243,8 @@ class SolverTemplate:
         return roots
 
     def _residuals(self, roots, values):
-        p = [v[:, None] for v in values.T]
-        f = np.abs(self.values(*[roots[..., i] for i in range(roots.shape[-1])], *p))
-        coeffs = np.abs(self.abs_coeffs(*values.T))
+        f = np.abs(self.values(roots, values[:, None, :]))
+        coeffs = np.abs(self.abs_coeffs(values))
         rho = np.maximum(1.0, np.abs(roots).max(axis=-1))
         start, scale = 0, []
         for degs in self._term_degrees:

@@ -98,32 +98,18 @@ def _det3(x, y, z):
     return sympy.Matrix.hstack(x, y, z).det(method="berkowitz")
 
 
-class _Form:
-    """A SymPy expression in named matrix inputs, compiled on first use to a batched kernel."""
-
-    def __init__(self, exprs, inputs):
-        self.exprs, self.inputs = exprs, inputs  # inputs: [(name, sympy.Matrix of symbols)]
-
-    @functools.cached_property
-    def kernel(self):
-        args = [s for _, m in self.inputs for s in m]
-        return kernels.compile(self.exprs, args)
-
-    def __call__(self, *arrays):
-        values = []
-        for (name, m), a in zip(self.inputs, arrays, strict=True):
-            a = np.asarray(a, dtype=float)
-            shape = (m.rows,) if m.cols == 1 else m.shape
-            if a.shape[a.ndim - len(shape) :] != shape:
-                raise ValueError(f"argument {name!r}: trailing shape must be {shape}, got {a.shape}")
-            flat = a.reshape(a.shape[: a.ndim - len(shape)] + (-1,))
-            values.extend(np.moveaxis(flat, -1, 0))
-        return self.kernel(*values)
-
-
 def _form(build):
-    """Decorator: `build()` returns (exprs, inputs); the _Form is built once and cached."""
-    return functools.cache(lambda: _Form(*build()))
+    """Decorator: `build()` returns (exprs, [(input name, sympy.Matrix of symbols)]); the decorated
+    function returns the shaped kernel, compiled once on first use; ``.symbolic()`` the built pair."""
+    build = functools.cache(build)
+
+    @functools.cache
+    def kernel():
+        exprs, inputs = build()
+        return kernels.compile(exprs, inputs=dict(inputs))
+
+    kernel.symbolic = build
+    return kernel
 
 
 def _linear_rows(expr, unknowns):
@@ -733,10 +719,12 @@ def _eq46_expr(printed):
     return _dot(vec, U.cross(V))
 
 
-@functools.cache
-def _eq46(printed):
+def _eq46_form(printed):
     inputs = [("B", B), ("u", U), ("v", V), ("x", X_CONST), ("l", sympy.Matrix([L1, L3]))]
-    return _Form(_eq46_expr(printed), inputs)
+    return _eq46_expr(printed), inputs
+
+
+_eq46 = {printed: _form(functools.partial(_eq46_form, printed)) for printed in (False, True)}
 
 
 def eq46(B, u, v, x, l1, l3, printed=False):
@@ -759,7 +747,7 @@ def eq46(B, u, v, x, l1, l3, printed=False):
     True
     """
     ls = np.stack(np.broadcast_arrays(np.asarray(l1, float), np.asarray(l3, float)), -1)
-    return _eq46(bool(printed))(B, u, v, x, ls)
+    return _eq46[bool(printed)]()(B, u, v, x, ls)
 
 
 @_form
@@ -948,8 +936,8 @@ FORMS = {
     "eq44": _eq44,
     "eq44_rows": _eq44_rows,
     "eq45": _eq45,
-    "eq46": lambda: _eq46(False),
-    "eq46_printed": lambda: _eq46(True),
+    "eq46": _eq46[False],
+    "eq46_printed": _eq46[True],
     "eq46_rows": _eq46_rows,
     "fundamental_pq": _fundamental_pq,
     "bilinear_41": _bilinear_41,
@@ -973,11 +961,11 @@ def symbolic_form(name, *values):
     >>> symbolic_form("back_projection", [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 1]], [0, 0, 1, -2], [1, 2, 1])
     [-3, -6, -2, -1]
     """
-    form = FORMS[name]()
+    exprs, inputs = FORMS[name].symbolic()
     if not values:
-        return form.exprs, form.inputs
+        return exprs, inputs
     subs = {}
-    for (arg, m), v in zip(form.inputs, values, strict=True):
+    for (arg, m), v in zip(inputs, values, strict=True):
         flat = np.asarray(v, dtype=object).reshape(-1)
         if flat.size != len(m):
             raise ValueError(f"argument {arg!r}: expected {len(m)} numbers, got {flat.size}")
@@ -987,7 +975,6 @@ def symbolic_form(name, *values):
                 for s, x in zip(m, flat, strict=True)
             }
         )
-    exprs = form.exprs
     if isinstance(exprs, sympy.MatrixBase):
         return [exprs.xreplace(subs).applyfunc(sympy.expand)]
     if isinstance(exprs, (list, tuple)):

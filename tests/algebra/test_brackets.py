@@ -223,7 +223,9 @@ def test_kernel_batch_of_noisy_points_drifts_with_noise():
 
 def test_kernel_shape_errors():
     kernel = bracket("abc").compile()
-    with pytest.raises(ValueError, match="last axis"):
+    with pytest.raises(
+        ValueError, match=r"input 'a': expected an array of shape batch \+ \(3,\), got shape \(5, 4\)"
+    ):
         kernel(np.zeros((5, 4)), np.zeros((5, 3)), np.zeros((5, 3)))
     with pytest.raises(TypeError):
         kernel(np.zeros(3))

@@ -388,5 +388,7 @@ def test_structured_basis_kernel_matches_fundamental_pq():
 
 
 def test_bad_argument_shape_names_the_argument():
-    with pytest.raises(ValueError, match="argument 'plane'"):
+    with pytest.raises(
+        ValueError, match=r"input 'plane': expected an array of shape batch \+ \(4,\), got shape \(3,\)"
+    ):
         gc.orthogonality(np.eye(3, 4), [1.0, 0, 0], [1.0, 0, 0], [0.0, 1, 0])
