@@ -10,8 +10,9 @@ import dataclasses
 import pytest
 
 from symnum.proving import parse_statement, prove
+from symnum.proving.figure_branch import _in_span
 from symnum.proving.methods import prove_wu
-from symnum.proving.model import _in_span, coordinate_model, figure_values
+from symnum.proving.model import coordinate_model, figure_values
 from symnum.proving.statement import StatementSyntaxError, format_statement, load_statement
 
 TRIANGLE = {"x_A": 0.0, "y_A": 0.0, "x_B": 1.0, "y_B": 0.0, "x_C": 0.3, "y_C": 0.8}

@@ -1,50 +1,15 @@
-"""Reader for GCLC theorem files (``*.gcl``): constructions and conjectures → :class:`Statement`.
+"""The commands of a GCLC file: objects, their float values at the file's picture, and the theorems.
 
-The supported part of GCLC's language (Janičić's GCLC, as used by its prover samples):
-
-* objects: ``point X x y``, ``line l A B``, ``intersec X l m``, ``intersec2 X Y a b`` (line/circle
-  pairs), ``online X A B`` and ``online X l``, ``oncircle X O A``, ``midpoint M A B``, ``med l A B``,
-  ``perp l A m``, ``parallel l A m``, ``foot X A l``, ``bis l A B C`` (internal bisector of ∠ABC),
-  ``circle k O A``, ``towards X A B r`` (``X = A + r(B − A)``), ``translate X A B P`` (``X = P + B − A``);
-* drawing, labelling and layout commands (``draw*``, ``cmark*``, ``printat``, ``dim``, ``color``, …) are
-  ignored; any other command is recorded as unsupported (file, line, command) and an error is raised when
-  a conjecture uses an object it defines;
-* ``% skip`` on a line marks the next line as drawing-only; the construction's own object is then primed
-  (``online B' O A``) and the conjecture names it without the prime (``B``);
-* conjectures: ``prove { … }`` commands and ``% prove { … }`` comment lines (not ``%% prove``), with
-  ``equal``, ``collinear``, ``parallel``, ``perpendicular``, ``harmonic``, ``same_length``,
-  ``alg_sum_zero3`` and the quantities ``sratio``, ``segment`` (squared length), ``signed_area3``,
-  ``signed_area4``, ``pythagoras_difference3``, ``angle`` (its tangent), ``mult``, ``sum``, ``ratio`` and
-  numbers. ``% thmnamee`` gives the English name.
-
-Conventions of GCLC kept by the reader: ``intersec2 X Y`` names the roots in GCLC's order (its
-``get_intersec2``: line and circle, the larger y first — larger x for a horizontal line; two circles, the
-smaller y first), a root that is an existing point is that point; ``bis`` is the internal bisector of the
-picture; a ratio written as a long truncated decimal (``0.333333333``) is the fraction it truncates
-(:func:`ratio_number`; ``papers/gclc-corpus/ERRATA.md``).
-
-The text is read by our own tokenizer (words, numbers, braces); nothing is evaluated. Every conjecture
-becomes a constructive :class:`Statement`: one of our predicates where there is one (collinear, parallel,
-perpendicular, equal segments, equal angles), else ``vanishes(tree)`` — the quantity tree evaluated by
-:func:`~symnum.proving.model.quantity` in each method's backend (coordinates for Wu and Gröbner,
-area/vector invariants for the area method). Angles are oriented angles of lines (mod π) taken as
-tangents ``det/dot`` (GCLC's provers reject them); an equality of tangents holds for the internal and the
-external bisector alike, so the bisector's sign ambiguity does not change the statement. Each theorem
-also carries a numeric instance — the file's coordinates, its ``% skip`` picture points for points on
-lines and circles, GCLC's root of each ``intersec2`` — checked by :func:`numeric_residual`.
+:class:`_Reader` turns each supported command into steps of our statement language (with the float
+value GCLC draws, and GCLC's order of the two roots of ``intersec2``); :func:`read_gclc_text` reads a
+file into a :class:`GclcTheorem` whose conjectures are statements
+(:func:`~symnum.proving.gclc.conjectures.conjecture_statement`).
 
 Examples
 --------
->>> th = read_gclc_text('''
-... point A 0 0
-... point B 4 0
-... point C 1 3
-... midpoint M A B
-... midpoint N A C
-... % prove { parallel M N B C }
-... ''', path="demo.gcl")
->>> [str(c) for c in th.statements[0].conclusions], th.statements[0].expect
-(['parallel(M, N, B, C)'], True)
+>>> th = read_gclc_text("point A 0 0\\npoint B 2 0\\ncircle k A B\\ndrawcircle k\\nfoo X", path="x.gcl")
+>>> [f"{s.name} = {s.call}" for s in th.steps], [(u.line, u.command) for u in th.unsupported]
+(['A = free()', 'B = free()', 'k = circle(A, B)'], [(5, 'foo')])
 """
 
 import math
@@ -52,14 +17,10 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import sympy
-
-from symnum._text import TextCursor
-from symnum.errors import InputError
-
-from .corpora import corpus_path, is_corpus_name
-from .model import QUANTITIES, RELATIONS, DegenerateConstruction, quantity
-from .statement import Call, Statement, Step, _check
+from ..corpora import corpus_path, is_corpus_name
+from ..statement import Call, Step
+from .conjectures import _statement
+from .syntax import _NUMBER, GclcError, _conjecture_lines, _words, parse_conjecture, ratio_number
 
 #: Commands that only draw, label or lay out the picture.
 IGNORED_PREFIXES = ("draw", "cmark", "mark", "print", "fill", "label", "arrow", "fontsize")
@@ -76,19 +37,6 @@ IGNORED = {
 SUPPORTED = {"point", "line", "intersec", "intersec2", "online", "oncircle", "midpoint", "med", "perp",
              "parallel", "foot", "bis", "circle", "towards", "translate"}  # fmt: skip
 DEFAULT_T = (0.37, 0.61, 0.23, 0.83)
-
-
-class GclcError(InputError):
-    """A GCLC file we cannot translate; the message is ``file:line: what``."""
-
-    def __init__(self, message, path="<gcl>", line=0):
-        self.path, self.line, self.reason = path, line, message
-        super().__init__(f"{path}:{line}: {message}")
-
-    @classmethod
-    def at(cls, message, path="<gcl>", line=0, column=None):
-        """The error at a line (what :class:`symnum._text.TextCursor` raises); GCLC errors name no column."""
-        return cls(message, path, line)
 
 
 @dataclass
@@ -126,119 +74,6 @@ class GclcTheorem:
     notes: list = field(default_factory=list)
 
 
-# ---------------------------------------------------------------------------------------------------
-# tokens and conjectures
-
-_WORD = re.compile(r"\s*(\{|\}|[^\s{}]+)")
-_NUMBER = re.compile(r"^[-+]?(\d+(\.\d*)?|\.\d+)$")
-
-
-def _words(text):
-    cur, words = TextCursor(text), []
-    while (m := cur.match(_WORD)) is not None:
-        words.append(m.group(1))
-    return words
-
-
-def _number(text):
-    sign = -1 if text.startswith("-") else 1
-    body = text.lstrip("+-")
-    whole, _, frac = body.partition(".")
-    value = sympy.Rational(int((whole or "0") + frac), 10 ** len(frac))
-    return sign * value
-
-
-def ratio_number(text, max_den=1000):
-    """A ratio as written: exact, or the fraction a long decimal truncates (``0.333333333`` → 1/3).
-
-    A decimal with at least 6 digits after the point is read as the fraction of smallest denominator
-    (at most `max_den`) within half a unit of its last digit — the files write 1/3 that way (Examples 57
-    and 58 of the collection state the ratio 1/3 in their text; read literally, the theorems are false
-    by about 1e-9). See ``papers/gclc-corpus/ERRATA.md``.
-
-    Examples
-    --------
-    >>> ratio_number("0.333333333"), ratio_number("1.5"), ratio_number("0.1234567")
-    (1/3, 3/2, 1234567/10000000)
-    """
-    exact = _number(text)
-    digits = len(text.partition(".")[2])
-    if digits < 6:
-        return exact
-    half = sympy.Rational(1, 2 * 10**digits)
-    for den in range(1, max_den + 1):
-        near = sympy.Rational(round(exact * den), den)
-        if abs(near - exact) <= half:
-            return near
-    return exact
-
-
-def parse_conjecture(text, path="<gcl>", line=0):
-    """Tree of a conjecture ``{ rel args }``: tuples ``(op, *args)``, point names (str), numbers (sympy)."""
-    cur = TextCursor(text, path, GclcError, line=line)
-
-    def err(msg):
-        cur.error(f"conjecture {text.strip()!r}: {msg}")
-
-    def peek():
-        m = cur.peek(_WORD)
-        return None if m is None else m.group(1)
-
-    def take():
-        return cur.match(_WORD).group(1)
-
-    def item():
-        if peek() is None:
-            err("unexpected end")
-        tok = take()
-        if tok == "{":
-            out = body()
-            if peek() != "}":
-                err("missing '}'")
-            take()
-            return out
-        if tok == "}":
-            err("unexpected '}'")
-        return _number(tok) if _NUMBER.match(tok) else tok
-
-    def body():
-        tok = peek()
-        if tok is None:
-            err("empty braces")
-        if _NUMBER.match(tok):
-            take()
-            return _number(tok)
-        if tok == "{":
-            return item()
-        op = take()
-        if op in QUANTITIES or op in RELATIONS:
-            arity = QUANTITIES.get(op, RELATIONS.get(op))
-            n = arity if arity is not None else (3 if op == "alg_sum_zero3" else 2)
-            args = [item() for _ in range(n)]
-            if arity is not None and not all(isinstance(a, str) for a in args):
-                err(f"{op} takes {arity} point names")
-            return (op, *args)
-        if peek() == "}" and re.fullmatch(r"[A-Za-z_]\w*", op):
-            err(f"symbolic number {{ {op} }} (a free scalar of GCLC's algebra) is not supported")
-        err(f"unknown operator {op!r}")
-
-    tree = item()
-    if peek() is not None:
-        err(f"unexpected {peek()!r}")
-    if not (isinstance(tree, tuple) and tree[0] in RELATIONS):
-        err("a conjecture is a relation (equal, collinear, parallel, ...)")
-    return tree
-
-
-def tree_points(tree):
-    """Point names a conjecture uses."""
-    if isinstance(tree, str):
-        return {tree}
-    if isinstance(tree, tuple):
-        return set().union(*(tree_points(a) for a in tree[1:]))
-    return set()
-
-
 class _Floats:
     """Float vector operations for :func:`~symnum.proving.model.quantity` (the numeric instance)."""
 
@@ -253,21 +88,6 @@ class _Floats:
     @staticmethod
     def dot(u, v):
         return u[0] * v[0] + u[1] * v[1]
-
-
-def evaluate(tree, point):
-    """Float value of a quantity tree (``lhs − rhs`` for ``equal``) with coordinates ``point(name)``.
-
-    Examples
-    --------
-    >>> evaluate(("sratio", "A", "M", "M", "B"), {"A": (0, 0), "M": (1, 1), "B": (2, 2)}.get)
-    1.0
-    """
-    return float(quantity(_Floats, tree, point))
-
-
-# ---------------------------------------------------------------------------------------------------
-# constructions
 
 
 class _Reader:
@@ -589,29 +409,6 @@ class _Reader:
         self.add(self.new_name(args[0]), Call("line", (b, m)), "l", ("l", (bx, by), (mx - bx, my - by)), line)
 
 
-def _conjecture_lines(lines):
-    """``(line number, text)`` of the conjectures: ``prove { … }`` commands and ``% prove { … }`` comments."""
-    out, i = [], 0
-    while i < len(lines):
-        raw = lines[i]
-        m = re.match(r"^\s*(%?)\s*prove\s*(\{.*)?$", raw)
-        if m and not raw.lstrip().startswith("%%"):
-            text, start = m.group(2) or "", i + 1  # the braces may start on the next line
-            while (not text or text.count("{") > text.count("}")) and i + 1 < len(lines):
-                i += 1
-                nxt = lines[i]
-                if m.group(1):
-                    if not nxt.lstrip().startswith("%") or nxt.lstrip().startswith("%%"):
-                        break
-                    nxt = nxt.lstrip()[1:]
-                elif nxt.lstrip().startswith("%"):
-                    continue
-                text += " " + nxt
-            out.append((start, text.strip()))
-        i += 1
-    return out
-
-
 def read_gclc_text(text, path="<gcl>"):
     """Read one GCLC file's text into a :class:`GclcTheorem` (errors per conjecture in ``errors``)."""
     path = str(path)
@@ -719,117 +516,6 @@ def _rename(tree, reader, line):
     return tree
 
 
-def _needed(steps, names):
-    """The steps the objects `names` depend on (drawing-only objects are left out)."""
-    by_name = {s.name: s for s in steps}
-    need = set()
-
-    def visit(obj):
-        if isinstance(obj, Call):
-            for a in obj.args:
-                visit(a)
-        elif isinstance(obj, str) and obj in by_name and obj not in need:
-            need.add(obj)
-            visit(by_name[obj].call)
-
-    for n in names:
-        visit(n)
-    # free points stay, in order, so that the normalisation (first two free points) is stable
-    return [s for s in steps if s.name in need]
-
-
-_DIRECT = {"collinear", "parallel", "perpendicular"}
-
-
-def _statement(reader, tree, label, path, text):
-    """A constructive statement: our predicate where there is one, else ``vanishes(tree)``."""
-    op = tree[0]
-    steps = _needed(reader.steps, tree_points(tree))
-    st = Statement(
-        name=label, expect=True, source=f"GCLC {Path(path).name}: prove {text}", path=path, steps=steps
-    )
-    if op in _DIRECT:
-        st.conclusions = [Call(op, tuple(tree[1:]))]
-    elif op == "same_length":
-        st.conclusions = [Call("equal_length", tuple(tree[1:]))]
-    elif op == "equal" and all(isinstance(a, tuple) and a[0] == "segment" for a in tree[1:]):
-        st.conclusions = [Call("equal_length", (*tree[1][1:], *tree[2][1:]))]
-    elif op == "equal" and all(isinstance(a, tuple) and a[0] == "angle" for a in tree[1:]):
-        (a, b, c), (d, e, f) = tree[1][1:], tree[2][1:]
-        st.conclusions = [Call("equal_angle", (b, a, b, c, e, d, e, f))]
-    else:
-        st.conclusions = [Call("vanishes", (tree,))]
-    st.gclc_tree = tree
-    _check(st)
-    return st
-
-
-# ---------------------------------------------------------------------------------------------------
-# numeric instance
-
-
-def numeric_residual(theorem, k=0):
-    """Residual of conjecture `k` at the file's own coordinates, through our construction semantics.
-
-    The construction is rebuilt by the model's :class:`~symnum.proving.model.Builder` on floats
-    (:class:`~symnum.proving.model.FloatBackend`): free points and parameters from the file (divided
-    by the largest coordinate, so that the picture has size 1), each ``intersec2`` point the root GCLC
-    draws. The residual is relative: ``|lhs − rhs| / max(1, |lhs|, |rhs|)`` for ``equal``, the value of
-    the relation's polynomial (at picture size 1) otherwise.
-    """
-    from .model import Builder, FloatBackend
-
-    st, tree = theorem.statements[k], theorem.trees[k]
-    try:
-        objects = Builder(st, FloatBackend(_file_values(theorem), theorem.roots)).build().objects
-    except DegenerateConstruction as exc:
-        raise GclcError(f"no numeric instance at the file's coordinates: {exc}", theorem.path) from exc
-    if tree[0] == "equal":
-        lhs, rhs = evaluate(tree[1], objects.__getitem__), evaluate(tree[2], objects.__getitem__)
-        return abs(lhs - rhs) / max(1.0, abs(lhs), abs(rhs))
-    return abs(evaluate(tree, objects.__getitem__))
-
-
-def _file_values(theorem):
-    """The file's free coordinates (divided by the largest one: a picture of size 1) and parameters."""
-    scale = max([1.0] + [abs(v) for n, v in theorem.values.items() if n[:2] in ("x_", "y_")])
-    return {n: v / scale if n[:2] in ("x_", "y_") else v for n, v in theorem.values.items()}
-
-
-def model_instance(theorem, statement, model):
-    """The file's numeric instance in the variables of a coordinate model of `statement` (a conjecture
-    over the construction of `theorem`): ``{name: value}`` of every parameter and variable.
-
-    The construction is run on floats at the file's coordinates (as :func:`numeric_residual`); the
-    model's frame (the first free point at the origin, the second on the x-axis) is reached by the
-    similarity that maps the file's first two free points there — every predicate is invariant under
-    it, and so are the positions ``t`` on lines and circles. The chain is then solved at 50 digits
-    (:func:`~symnum.proving.methods.chain_values`), each quadratic taking the root GCLC draws.
-    """
-    from .methods import chain_values
-    from .model import Builder, FloatBackend
-
-    values = _file_values(theorem)
-    floats = FloatBackend(values, theorem.roots)
-    objects = Builder(statement, floats).build().objects
-    free = [s.name for s in statement.steps if s.call.name == "free"]
-    (ax, ay), (c, s) = (0.0, 0.0), (1.0, 0.0)
-    if statement.normalize and free:
-        ax, ay = objects[free[0]]
-        if len(free) > 1:
-            dx, dy = objects[free[1]][0] - ax, objects[free[1]][1] - ay
-            c, s = dx / math.hypot(dx, dy), dy / math.hypot(dx, dy)
-    params = {}
-    for sym in model.params:
-        name = str(sym)
-        if name[:2] in ("x_", "y_") and name[2:] in objects:
-            px, py = objects[name[2:]][0] - ax, objects[name[2:]][1] - ay
-            params[name] = c * px + s * py if name[0] == "x" else -s * px + c * py
-        else:
-            params[name] = values[name]
-    return chain_values(model, params, near=floats.t)
-
-
 def read_collection(directory):
     """Every GCLC file under `directory`: a list of :class:`GclcTheorem`."""
     return [read_gclc(p) for p in gclc_paths(directory)]
@@ -838,83 +524,3 @@ def read_collection(directory):
 def statements(theorems):
     """The translated statements of `theorems` (one per conjecture that could be read)."""
     return [s for th in theorems for s in th.statements if s is not None]
-
-
-def conjecture_statement(theorem, tree, label):
-    """The statement of conjecture `tree` (point names already ours) over the construction of `theorem`."""
-
-    class _Steps:
-        steps = theorem.steps
-
-    return _statement(_Steps, tree, label, theorem.path, "(built)")
-
-
-def _leaves(tree, path=()):
-    """Positions ``(path, name)`` of the point names of a conjecture tree."""
-    if isinstance(tree, str):
-        return [(path, tree)]
-    if isinstance(tree, tuple):
-        return [leaf for i, a in enumerate(tree[1:], 1) for leaf in _leaves(a, path + (i,))]
-    return []
-
-
-def _replace(tree, path, name):
-    if not path:
-        return name
-    i = path[0]
-    return tree[:i] + (_replace(tree[i], path[1:], name),) + tree[i + 1 :]
-
-
-def swapped_conjecture(theorem, k=0, tol=1e-6):
-    """A false variant of conjecture `k`: two of its points swapped, false at the file's coordinates.
-
-    The first pair of positions (in reading order) holding different points whose swap makes the
-    residual at the file's coordinates exceed `tol` (and keeps every quantity defined). Returns
-    ``(tree, statement, residual)``, or None when no swap is false there.
-
-    Examples
-    --------
-    >>> th = read_gclc_text('''
-    ... point A 0 0
-    ... point B 4 0
-    ... point C 1 3
-    ... midpoint M A B
-    ... midpoint N A C
-    ... % prove { parallel M N B C }
-    ... ''', path="midline.gcl")
-    >>> tree, st, r = swapped_conjecture(th)  # M, N swapped is still true; M, B is not
-    >>> tree, st.expect, r > 0.1
-    (('parallel', 'B', 'N', 'M', 'C'), False, True)
-    """
-    tree = theorem.trees[k]
-    leaves = _leaves(tree)
-    pairs = [(leaves[i], leaves[j]) for i in range(len(leaves)) for j in range(i + 1, len(leaves))]
-    # a symmetric relation (collinear A B C) stays true under every swap of its points: then one point
-    # is swapped with a point of the construction outside the conclusion
-    others = [s.name for s in theorem.steps if s.name not in tree_points(tree) and _is_point(s)]
-    pairs += [(leaf, ((), name)) for leaf in leaves for name in others]
-    for (pi, a), (pj, b) in pairs:
-        if a != b:
-            new = _replace(_replace(tree, pi, b), pj, a) if pj else _replace(tree, pi, b)
-            st = conjecture_statement(theorem, new, f"{theorem.statements[k].name} (swapped {a}, {b})")
-            st.expect = False
-            probe = GclcTheorem(theorem.path, st.name, statements=[st], trees=[new], values=theorem.values,
-                                roots=theorem.roots)  # fmt: skip
-            try:
-                r = numeric_residual(probe)
-            except (ZeroDivisionError, GclcError):
-                continue
-            if r > tol and math.isfinite(r):
-                return new, st, r
-    return None
-
-
-def _is_point(step):
-    from .statement import CIRCLE_MAKERS, LINE_MAKERS
-
-    return step.call.name not in LINE_MAKERS | CIRCLE_MAKERS and not step.name.startswith("_")
-
-
-__all__ = ["GclcError", "GclcTheorem", "Unsupported", "conjecture_statement", "evaluate", "gclc_paths",
-           "model_instance", "numeric_residual", "parse_conjecture", "ratio_number", "read_collection",
-           "read_gclc", "read_gclc_text", "statements", "swapped_conjecture"]  # fmt: skip
