@@ -31,6 +31,7 @@ Multivector(Algebra(3): e1 - e2)
 """
 
 from . import dictionary
+from .algebras import Algebra
 from .bracket_gc import GCExpression, point, points
 from .bracket_parse import BracketSyntaxError
 from .brackets import BracketKernel, BracketPolynomial, compile_polynomial, evaluate, to_sympy
@@ -53,7 +54,7 @@ from .grassmann import (
     plucker_relations,
     shuffles,
 )
-from .multivector import Algebra, Multivector
+from .multivector import Multivector
 from .straighten import (
     grassmann_plucker,
     is_identity,

@@ -11,7 +11,8 @@ Points are vectors (1-extensors); a hyperplane with equation ``π`` (a covector)
 import itertools
 from functools import reduce
 
-from .multivector import Algebra, Multivector, _is_zero, _scalar_value
+from .algebras import Algebra
+from .multivector import Multivector, _is_zero, _scalar_value
 
 
 def _as_vectors(vectors, algebra=None):
