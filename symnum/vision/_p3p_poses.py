@@ -19,6 +19,7 @@ from ._p3p_common import (
 )
 from ._p3p_distances import _newton_step, _polish, _slots, _solve_flat
 from ._p3p_lambda_twist import _lambda_twist
+from ._p3p_single import poses_single
 
 EPS = np.finfo(float).eps
 ROUNDING_FACTOR = 20  # ≥ 2√3 · 3 · √3 = 18, see _pose_and_bound
@@ -34,6 +35,10 @@ def poses(world_points, bearings, *, method="fast", tol=1e-9):
     cos γ = y_1·y_2, cos β = y_1·y_3, cos α = y_2·y_3), then R = Y X⁻¹ with
     X = [X_1−X_2, X_1−X_3, (X_1−X_2)×(X_1−X_3)] and Y the same in the camera frame, as in Lambda Twist
     and OpenCV's ``solveP3P``.
+
+    One instance (both inputs of shape (3, 3), ``method="fast"``) takes a path in plain Python floats
+    with the same operations in the same order (``symnum.vision._p3p_single``): the same results as in a
+    batch, at a fraction of the per-call cost.
 
     Parameters
     ----------
@@ -76,6 +81,11 @@ def poses(world_points, bearings, *, method="fast", tol=1e-9):
     y = np.asarray(bearings, dtype=float)
     if world.shape[-2:] != (3, 3) or y.shape[-2:] != (3, 3):
         raise ValueError(f"world_points and bearings need shape (..., 3, 3), got {world.shape} and {y.shape}")
+    if method == "fast" and world.shape == y.shape == (3, 3):
+        # one instance (a RANSAC loop): plain Python floats, the batched results to the last bit
+        single = poses_single(world, y, tol)
+        if single is not None:
+            return single
     world, y = np.broadcast_arrays(world, y)
     shape = world.shape[:-2]
     n = int(np.prod(shape, dtype=int))
@@ -157,16 +167,24 @@ def _poses_fast(world, y, tol, R, T, res, mask, code):
     Y = S[_Y].reshape(3, 3, n)
     Y[...] = y.transpose(1, 2, 0)
     with np.errstate(all="ignore"):
-        Y *= 1 / np.sqrt((Y * Y).sum(axis=1, keepdims=True))
+        # sums of three products written out, in one order whatever n (einsum's order changes with the
+        # strides, i.e. for n = 1, and the single-instance path of _p3p_single follows this one)
+        Y *= (1 / np.sqrt(_dot(Y.transpose(1, 0, 2), Y.transpose(1, 0, 2))))[:, None]
         d = S[_D].reshape(2, 3, n)
         d12, d13 = np.subtract(X[0], X[1], out=d[0]), np.subtract(X[0], X[2], out=d[1])
         d23 = X[1] - X[2]
         a2, b2, c2, p, q, r = S[_PAR]
-        for out, u, v in ((a2, d23, d23), (b2, d13, d13), (c2, d12, d12), (p, Y[0], Y[1]), (q, Y[0], Y[2])):
-            np.einsum("in,in->n", u, v, out=out)
-        np.einsum("in,in->n", Y[1], Y[2], out=r)
+        for out, u, v in (
+            (a2, d23, d23),
+            (b2, d13, d13),
+            (c2, d12, d12),
+            (p, Y[0], Y[1]),
+            (q, Y[0], Y[2]),
+            (r, Y[1], Y[2]),
+        ):
+            _dot_into(u, v, out)
         normal = np.array(_cross(d12, d13))
-        area = np.einsum("in,in->n", normal, normal)
+        area = _dot(normal, normal)
         # Collinear points leave the rotation about their line free: rejected (relative area test). The
         # comparisons are False for NaN: non-finite input is rejected too.
         collinear = ~(area > 1e-20 * np.maximum(np.maximum(a2, b2), c2) ** 2)
@@ -281,6 +299,12 @@ def _rounding_bound(dist, g, t):
         size += np.abs(t).max(axis=0)
         size *= ROUNDING_FACTOR * EPS / dist.min(axis=0)
     return size
+
+
+def _dot_into(u, v, out):
+    np.multiply(u[0], v[0], out=out)
+    out += u[1] * v[1]
+    out += u[2] * v[2]
 
 
 def _retry(dist, g, inst, tol):
