@@ -63,7 +63,7 @@ import flint
 
 from symnum.polys.fraction import FracElement
 
-from .model import DegenerateConstruction, NotSupported
+from .errors import DegenerateConstruction, NotSupported
 from .proof import Deadline, Proof
 from .vectors import FieldFull, _exquo, _lcm, vector_model
 

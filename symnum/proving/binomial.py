@@ -33,7 +33,7 @@ from math import lcm
 import flint
 import sympy
 
-from .model import NotSupported
+from .errors import NotSupported
 from .proof import Deadline, Proof
 from .statement import Call
 

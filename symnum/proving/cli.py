@@ -140,8 +140,8 @@ def _file(args, methods):
         print(f"symnum prove: {exc}", file=sys.stderr)
         return 2
     if args.figure:
+        from .errors import DegenerateConstruction
         from .figure import draw
-        from .model import DegenerateConstruction
 
         try:
             draw(st, args.figure)

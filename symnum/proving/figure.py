@@ -35,7 +35,9 @@ import numpy as np
 
 from symnum._io import atomic_write
 
-from .model import Builder, Circle, DegenerateConstruction, FloatBackend, Line
+from .backends import FloatBackend
+from .construction import Builder, Circle, Line
+from .errors import DegenerateConstruction
 
 #: predicates whose arguments are pairs of points standing for segments
 _SEGMENT_PAIRS = ("parallel", "perpendicular", "equal_length", "equal_angle", "ratio", "equal_products")

@@ -31,8 +31,8 @@ from symnum.polys import triangular
 from symnum.polys.groebner import groebner, normal_form
 from symnum.polys.ring import PolyElement, PolyRing
 
+from .errors import DegenerateConstruction, NotSupported
 from .methods import _algebraic, _components, _confirm_disproof, _factors, _proof, _short, wu_problem
-from .model import DegenerateConstruction, NotSupported
 from .proof import Deadline
 
 Z = sympy.Symbol("z_rabinowitsch")

@@ -31,7 +31,8 @@ from symnum.polys.ring import PolyRing
 from symnum.polys.triangular import TriangularSet, coefficients_raw
 
 from . import wu
-from .model import DegenerateConstruction, NotSupported, coordinate_model
+from .errors import DegenerateConstruction, NotSupported
+from .model import coordinate_model
 from .proof import Deadline, Proof
 
 NUMERIC_INSTANCES = 2000

@@ -212,7 +212,7 @@ def tokenize(text, line=1, path="<text>", start=0):
     return tokens
 
 
-class _Cursor:
+class _TokenCursor:
     """A position in the token list of one line, with error reporting."""
 
     def __init__(self, tokens, line, path, width):
@@ -351,7 +351,7 @@ def parse_statement(text, path="<text>"):
         if head and head.group(1) in HEADERS:
             _header(st, head.group(1), body[head.end() :].strip(), number, head.end() + 1, path)
             continue
-        cur = _Cursor(tokenize(body, number, path), number, path, len(body))
+        cur = _TokenCursor(tokenize(body, number, path), number, path, len(body))
         _statement_line(st, cur, symbols)
     _check(st)
     return st

@@ -36,14 +36,10 @@ import sympy
 from symnum.polys.fraction import FracElement, FracField
 from symnum.polys.ring import _format
 
-from .model import (
-    Builder,
-    CoordinateBackend,
-    DegenerateConstruction,
-    NotSupported,
-    _predicate_args,
-    predicate,
-)
+from .backends import CoordinateBackend
+from .construction import Builder
+from .errors import DegenerateConstruction, NotSupported
+from .predicates import _predicate_args, predicate
 
 
 class FieldFull(Exception):

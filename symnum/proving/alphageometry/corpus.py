@@ -33,7 +33,9 @@ from collections import Counter
 from dataclasses import dataclass, field
 
 from ..backends import _FigureFloats
-from ..model import Builder, DegenerateConstruction, NotSupported, coordinate_model
+from ..construction import Builder
+from ..errors import DegenerateConstruction, NotSupported
+from ..model import coordinate_model
 from ..runner import METHODS, _cell, method_summary, run_jobs  # _cell: the corpus row's cell, one shape
 from . import sketch as S
 from .reader import Construction, read_defs, read_problems, short_name

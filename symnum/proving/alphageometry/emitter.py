@@ -26,7 +26,9 @@ from dataclasses import dataclass
 
 from symnum.errors import SymnumError
 
-from ..model import Builder, DegenerateConstruction, FloatBackend, Line
+from ..backends import FloatBackend
+from ..construction import Builder, Line
+from ..errors import DegenerateConstruction
 from ..statement import Call, Statement, Step
 from . import sketch as S
 
