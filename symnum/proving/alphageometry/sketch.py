@@ -12,7 +12,8 @@ does: the problem is about the figure where its statement is true) — then the 
 again with the same generator, up to `tries` times.
 
 :func:`residual` measures every predicate of the language (preconditions, facts, goals) on the figure:
-a relative, scale-free number that is 0 when the relation holds.
+a relative, scale-free number that is 0 when the relation holds (:mod:`.figure_checks`); the geometry on
+complex numbers is in :mod:`.plane`. Both are importable from here as before.
 
 Examples
 --------
@@ -32,38 +33,26 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from symnum.errors import SymnumError
+from .figure_checks import MARGIN, holds, residual
+from .plane import (
+    Ray,
+    Round,
+    SketchError,
+    Unsupported,
+    _cross,
+    _dot,
+    _unit,
+    bisect,
+    bline,
+    circle_circle,
+    circumcentre,
+    foot,
+    line_circle,
+    line_line,
+)
 
-#: relative margin of the negative preconditions (ncoll, npara, nperp, diff): a draw closer than this
-#: to the degenerate case is rejected, so that every check on the figure is well conditioned
-MARGIN = 1e-3
 #: tolerance of "this point is already in the figure" (relative to the figure's size)
 SAME = 1e-9
-
-
-class SketchError(SymnumError, ValueError):
-    """A draw that failed (no intersection, a precondition, too close or too far): draw again."""
-
-
-class Unsupported(SymnumError, ValueError):
-    """A construction or predicate without a numeric meaning here."""
-
-
-@dataclass
-class Ray:
-    """The line through `p` with direction `d`; a ray (points ``p + s d``, s > 0) when `ray`."""
-
-    p: complex
-    d: complex
-    ray: bool = False
-
-
-@dataclass
-class Round:
-    """The circle of centre `c` and radius `r`."""
-
-    c: complex
-    r: float
 
 
 @dataclass
@@ -93,71 +82,6 @@ class Figure:
     def size(self):
         pts = list(self.points.values())
         return max((abs(p - q) for p in pts for q in pts), default=1.0) or 1.0
-
-
-# ---------------------------------------------------------------------------------------------------
-# geometry on complex numbers
-
-
-def _unit(z):
-    return z / abs(z)
-
-
-def _cross(u, v):
-    return (u.conjugate() * v).imag
-
-
-def _dot(u, v):
-    return (u.conjugate() * v).real
-
-
-def line_line(l1, l2):
-    den = _cross(l1.d, l2.d)
-    if abs(den) < 1e-14 * abs(l1.d) * abs(l2.d):
-        raise SketchError("parallel lines")
-    s = _cross(l2.p - l1.p, l2.d) / den
-    return l1.p + s * l1.d
-
-
-def line_circle(line, circle):
-    w = line.p - circle.c
-    a, b, c = abs(line.d) ** 2, 2 * _dot(w, line.d), abs(w) ** 2 - circle.r**2
-    disc = b * b - 4 * a * c
-    if disc < 0:
-        raise SketchError("the line misses the circle")
-    root = math.sqrt(disc)
-    return [line.p + line.d * (-b + sign * root) / (2 * a) for sign in (1, -1)]
-
-
-def circle_circle(c1, c2):
-    d = abs(c2.c - c1.c)
-    if d == 0:
-        raise SketchError("concentric circles")
-    a = (c1.r**2 - c2.r**2 + d * d) / (2 * d)
-    h2 = c1.r**2 - a * a
-    if h2 < 0:
-        raise SketchError("the circles do not meet")
-    u = (c2.c - c1.c) / d
-    base = c1.c + a * u
-    h = math.sqrt(h2)
-    return [base - 1j * h * u, base + 1j * h * u]
-
-
-def circumcentre(a, b, c):
-    return line_line(bline(a, b), bline(a, c))
-
-
-def foot(p, line):
-    return line.p + line.d * _dot(p - line.p, line.d) / abs(line.d) ** 2
-
-
-def bline(a, b):
-    return Ray((a + b) / 2, 1j * (b - a))
-
-
-def bisect(a, b, c):
-    x = b + (c - b) * abs(a - b) / abs(c - b)
-    return Ray(b, (a + x) / 2 - b)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -505,102 +429,6 @@ def _too_far(new, existing):
     mean = sum(existing) / len(existing)
     maxd = max(abs(p - mean) for p in existing)
     return any(abs(p - mean) > 4 * maxd for p in new)
-
-
-# ---------------------------------------------------------------------------------------------------
-# predicates on the figure
-
-
-def _angle(u, v):
-    """The directed angle from line u to line v (mod π) as a unit complex squared (a point of the circle)."""
-    z = (v / u) if u != 0 else 0j
-    return (z / abs(z)) ** 2 if z != 0 else 0j
-
-
-def _sine(u, v):
-    return abs(_cross(u, v)) / (abs(u) * abs(v)) if u and v else math.nan
-
-
-def _rel(x, y):
-    return abs(x - y) / max(abs(x), abs(y), 1e-300)
-
-
-def residual(name, pts):
-    """How far a predicate is from holding on the figure: 0 when it holds, scale-free.
-
-    `pts` are complex points (and numbers for ``s_angle``/``rconst``). Goals and facts (coll, para,
-    perp, cong, cyclic, eqangle, eqratio, midp, simtri, contri, s_angle, rconst) give a residual; the
-    negative preconditions (ncoll, npara, nperp, diff) give 0 when they hold at the relative margin
-    :data:`MARGIN` and 1 otherwise. Raises :class:`Unsupported` for an unknown name.
-    """
-    p = pts
-    if name == "coll":
-        distinct = list(dict.fromkeys(p))
-        if len(distinct) < 3:
-            return 0.0
-        a, b = distinct[:2]
-        return max(_sine(b - a, q - a) for q in distinct[2:])
-    if name == "para":
-        return _sine(p[1] - p[0], p[3] - p[2])
-    if name == "perp":
-        u, v = p[1] - p[0], p[3] - p[2]
-        return abs(_dot(u, v)) / (abs(u) * abs(v)) if u and v else math.nan
-    if name == "cong":
-        return _rel(abs(p[1] - p[0]), abs(p[3] - p[2]))
-    if name == "cyclic":
-        distinct = list(dict.fromkeys(p))
-        o = circumcentre(*distinct[:3])
-        r = abs(distinct[0] - o)
-        return max((_rel(abs(q - o), r) for q in distinct[3:]), default=0.0)
-    if name == "eqangle":
-        u, v, w, z = (p[2 * i + 1] - p[2 * i] for i in range(4))
-        if not (u and v and w and z):
-            return math.nan  # a segment of two equal points: no angle
-        return abs(_angle(u, v) - _angle(w, z)) / 2
-    if name == "eqratio":
-        ab, cd, ef, gh = (abs(p[2 * i + 1] - p[2 * i]) for i in range(4))
-        return _rel(ab * gh, cd * ef)
-    if name == "midp":
-        return max(residual("coll", p), _rel(abs(p[1] - p[0]), abs(p[2] - p[0])))
-    if name in ("simtri", "contri"):
-        a, b, c, x, y, z = p
-        s1 = (abs(a - b), abs(b - c), abs(c - a))
-        s2 = (abs(x - y), abs(y - z), abs(z - x))
-        if name == "contri":
-            return max(_rel(s, t) for s, t in zip(s1, s2, strict=True))
-        return max(_rel(s1[0] * s2[1], s1[1] * s2[0]), _rel(s1[1] * s2[2], s1[2] * s2[1]))
-    if name == "s_angle":  # ∠(ba → bx) = y degrees, as lines
-        a, b, x, y = p
-        return abs(_angle(a - b, x - b) - cmath.exp(2j * math.radians(y))) / 2
-    if name == "rconst":  # |ab| / |cd| = m / n
-        a, b, c, d, m, n = p
-        return _rel(abs(b - a) * n, abs(d - c) * m)
-    if name == "circle":  # o is the centre of the circle through the others
-        return max(_rel(abs(q - p[0]), abs(p[1] - p[0])) for q in p[2:])
-    if name in ("ncoll", "npara", "nperp", "diff"):
-        return 0.0 if _nondegenerate(name, p) else 1.0
-    raise Unsupported(f"no numeric check for {name!r}")
-
-
-def _nondegenerate(name, p):
-    if name == "diff":
-        return abs(p[0] - p[1]) > MARGIN * max(abs(p[0]), abs(p[1]), 1.0)
-    if name == "ncoll":
-        pts = list(p)
-        if any(abs(a - b) <= MARGIN for i, a in enumerate(pts) for b in pts[i + 1 :]):
-            return False
-        return residual("coll", pts) > MARGIN
-    u, v = p[1] - p[0], p[3] - p[2]
-    if abs(u) <= MARGIN or abs(v) <= MARGIN:
-        return False
-    if name == "npara":
-        return _sine(u, v) > MARGIN
-    return abs(_dot(u, v)) / (abs(u) * abs(v)) > MARGIN
-
-
-def holds(name, pts, tol=1e-9):
-    """True when predicate `name` holds on the figure at relative tolerance `tol`."""
-    return residual(name, pts) <= tol
 
 
 # ---------------------------------------------------------------------------------------------------
