@@ -9,14 +9,9 @@ the file's own coordinates, it could not be read, or what each method said.
 Examples
 --------
 >>> from symnum.proving.gclc import read_gclc_text
->>> th = read_gclc_text('''
-... point A 0 0
-... point B 4 0
-... point C 1 3
-... midpoint M A B
-... midpoint N A C
-... % prove { parallel M N B C }
-... ''', path="midline.gcl")
+>>> text = "point A 0 0\\npoint B 4 0\\npoint C 1 3\\nmidpoint M A B\\nmidpoint N A C\\n"
+>>> text += "% prove { parallel M N B C }"
+>>> th = read_gclc_text(text, path="midline.gcl")
 >>> report = run_gclc([th], methods=("wu", "area"), timeout=10)
 >>> [(t["name"], t["methods"]["wu"]["status"], t["methods"]["area"]["status"]) for t in report["theorems"]]
 [('midline', 'proved', 'proved')]
