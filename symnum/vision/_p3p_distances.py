@@ -60,20 +60,17 @@ def _polish(l1, l2, l3, a2, b2, c2, p, q, r, steps=3):
     (l1, l2, l3, relative residual)."""
     par = (a2, b2, c2, p, q, r)
 
-    def size(dist):
-        return sum(np.abs(f) for f in _equations(*dist, *par))
+    def evaluate(dist):
+        f = np.array(_equations(*dist, *par))
+        return np.abs(f[0]) + np.abs(f[1]) + np.abs(f[2]), f
 
     start = np.array(np.broadcast_arrays(l1, l2, l3), dtype=np.result_type(l1, l2, l3, float))
-
-    def step(dist):
-        return _newton_correction(dist, par, _equations(*dist, *par))
-
-    dist, _, _ = newton(start, step, size, steps, keep="last", axis=0)
-    l1, l2, l3 = dist
+    dist, _, _, (f1, f2, f3) = newton(
+        start, lambda d, f: _newton_correction(d, par, f), evaluate, steps, keep="last", axis=0
+    )
     with np.errstate(all="ignore"):
-        f1, f2, f3 = _equations(l1, l2, l3, *par)
         res = np.maximum(np.maximum(np.abs(f1) / c2, np.abs(f2) / b2), np.abs(f3) / a2)
-    return l1, l2, l3, res
+    return dist[0], dist[1], dist[2], res
 
 
 def residuals(x, a, b, c, alpha, beta, gamma):
