@@ -6,31 +6,40 @@
 * Cl(4) symbolic: the geometric product of two general multivectors with sympy symbols (galgebra's
   ``ga.mv('a', 'mv')``).
 
-Every timing is the median of ``--repeat`` runs; values are cross-checked between libraries first. The
-targets: single sandwich within 2x of kingdon's compiled path, >= 10^6 batched sandwiches per second,
-symbolic products >= 10x faster than galgebra.
+Every timing is the median of ``--repeat`` runs in CPU time (:func:`time.process_time`, steadier than
+wall time on a shared machine), BLAS on one thread; values are cross-checked between libraries first, and
+the ratios symnum/kingdon and symnum/clifford are printed. The targets (issue 18, item 6): single sandwich
+within 2x of kingdon's compiled path, >= 10^6 batched sandwiches per second, symbolic products >= 10x
+faster than galgebra.
 
-    python benchmarks/algebra.py
+    python benchmarks/algebra.py [--repeat 7] [--n 100000] [--only sandwich,pga,symbolic]
 """
 
-import argparse
-import statistics
-import time
-import timeit
+import os
 
-import numpy as np
-import sympy
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # before numpy is imported
 
-from symnum.algebra import Algebra, Multivector
+import argparse  # noqa: E402
+import statistics  # noqa: E402
+import time  # noqa: E402
+import timeit  # noqa: E402
+
+import numpy as np  # noqa: E402
+import sympy  # noqa: E402
+
+from symnum.algebra import Algebra, Multivector  # noqa: E402
 
 
 def median_seconds(func, number, repeat):
-    """Median seconds per call of ``func`` over ``repeat`` runs of ``number`` calls."""
-    return statistics.median(t / number for t in timeit.repeat(func, number=number, repeat=repeat))
+    """Median CPU seconds per call of ``func`` over ``repeat`` runs of ``number`` calls."""
+    runs = timeit.repeat(func, number=number, repeat=repeat, timer=time.process_time)
+    return statistics.median(t / number for t in runs)
 
 
 def _cold_median(func, setup, repeat):
-    return statistics.median(timeit.repeat(func, setup=setup, number=1, repeat=repeat))
+    return statistics.median(
+        timeit.repeat(func, setup=setup, number=1, repeat=repeat, timer=time.process_time)
+    )
 
 
 def unit_rotor(alg, rng, batch=()):
@@ -87,6 +96,8 @@ def bench_sandwich(repeat, n):
     }
     report([(k, v, "per call") for k, v in single.items()])
     ratio_single = single["symnum  r >> x"] / single["kingdon r >> x"]
+    ratio_clifford = single["symnum  r >> x"] / single["clifford r * x * ~r"]
+    print(f"  single sandwich: symnum/kingdon = {ratio_single:.2f}, symnum/clifford = {ratio_clifford:.2f}")
 
     rb_coefs = unit_rotor(ours, rng, (n,))
     xb = rng.normal(size=(n, 5))
@@ -165,21 +176,27 @@ def main(argv=None):
     )
     parser.add_argument("--n", type=int, default=10**5, help="batch size of the batched sandwich")
     parser.add_argument("--repeat", type=int, default=7, help="runs per timing (the median is printed)")
+    parser.add_argument("--only", default="sandwich,pga,symbolic", help="comma-separated parts to run")
     args = parser.parse_args(argv)
+    parts = set(args.only.split(","))
 
-    ratio_single, rate = bench_sandwich(args.repeat, args.n)
-    ratio_pga = bench_pga(args.repeat)
-    speedup = bench_symbolic(args.repeat)
+    checks = []
+    if "sandwich" in parts:
+        ratio_single, rate = bench_sandwich(args.repeat, args.n)
+        checks.append(
+            (f"single sandwich within 2x of kingdon (symnum/kingdon = {ratio_single:.2f})", ratio_single <= 2)
+        )
+        checks.append((f">= 1e6 batched sandwiches per second ({rate:.3g}/s)", rate >= 1e6))
+    ratio_pga = bench_pga(args.repeat) if "pga" in parts else None
+    if "symbolic" in parts:
+        speedup = bench_symbolic(args.repeat)
+        checks.append((f"symbolic Cl(4) product >= 10x faster than galgebra ({speedup:.1f}x)", speedup >= 10))
 
     print("Targets")
-    checks = [
-        (f"single sandwich within 2x of kingdon (symnum/kingdon = {ratio_single:.2f})", ratio_single <= 2),
-        (f">= 1e6 batched sandwiches per second ({rate:.3g}/s)", rate >= 1e6),
-        (f"symbolic Cl(4) product >= 10x faster than galgebra ({speedup:.1f}x)", speedup >= 10),
-    ]
     for text, ok in checks:
         print(f"  [{'met' if ok else 'NOT met'}] {text}")
-    print(f"  (PGA product, no target: symnum/kingdon = {ratio_pga:.2f})")
+    if ratio_pga is not None:
+        print(f"  (PGA product, no target: symnum/kingdon = {ratio_pga:.2f})")
     return 0 if all(ok for _, ok in checks) else 1
 
 

@@ -297,6 +297,14 @@ class Algebra:
             self._cache[key] = g
         return g
 
+    def _parity(self, masks):
+        """0 when the blades `masks` are all even (or none), 1 when all odd, None when mixed (cached)."""
+        key = ("parity", masks)
+        if key not in self._cache:
+            parities = {popcount(m) % 2 for m in masks} or {0}
+            self._cache[key] = parities.pop() if len(parities) == 1 else None
+        return self._cache[key]
+
     def _sandwich_code(self, masks_v, masks_x, grades):
         key = ("sandwich", grades, masks_v, masks_x)
         g = self._cache.get(key)

@@ -338,7 +338,7 @@ class Multivector:
         other = self._coerce(other, "sandwich", True)
         grades = frozenset(other.grades if grades is None else grades)
         versor, other = _widen(self._nonzero(), other)
-        if len({popcount(m) % 2 for m in versor.masks}) > 1:
+        if self.algebra._parity(versor.masks) is None:
             raise TypeError(f"sandwich: the versor must be even or odd, got a {describe(self)}")
         batch = _joint_batch(versor, other, "sandwich")
         g = self.algebra._sandwich_code(versor.masks, other.masks, grades)
@@ -353,7 +353,7 @@ class Multivector:
         """
         if self.exact:
             return self
-        keep = [i for i, v in enumerate(self.values) if np.any(np.asarray(v) != 0)]
+        keep = [i for i, v in enumerate(self.values) if _nonzero_anywhere(v)]
         if len(keep) == len(self.masks):
             return self
         masks = tuple(self.masks[i] for i in keep)
@@ -473,6 +473,11 @@ def _to_kind(v, kind):
     if isinstance(v, Fraction):
         return mpmath.mpf(v.numerator) / v.denominator if kind == "mpmath" else float(v)
     return v
+
+
+def _nonzero_anywhere(v):
+    # np.any only on arrays: on one float it costs more than the whole generated product.
+    return bool((v != 0).any()) if isinstance(v, np.ndarray) else v != 0
 
 
 def _widen(x, y):

@@ -191,3 +191,23 @@ def test_coefficient_array_sandwich_ignores_zero_blades():
     mixed = alg.multivector(np.array([1.0, 0.5, 0, 0, 2.0, 0, 0, 0]))
     with pytest.raises(TypeError, match="even or odd"):
         mixed >> alg.e1
+
+
+def test_single_float_sandwich_equals_each_row_of_the_batched_one():
+    # The one-instance path (float coefficients, no arrays) runs the same generated code as a batch: the
+    # values must agree to the last bit, and a zero float blade (an odd one, e1) does not change the parity.
+    alg = Algebra(signature=(4, 1))
+    rng = np.random.default_rng(5)
+    a, b, x = rng.normal(size=(3, 4, 5))
+    a[:, 4], b[:, 4] = 0.5 * a[:, 0], 0.5 * b[:, 0]  # spacelike vectors: a unit rotor a b / |a||b|
+    batch = alg.vector(a) * alg.vector(b)
+    batch = batch * (1 / np.sqrt(batch.norm2()))
+    out = (batch >> alg.vector(x)).coefficients()
+    for k in range(4):
+        rotor = Multivector(alg, {m: float(v[k]) for m, v in zip(batch.masks, batch.values, strict=True)})
+        single = rotor >> alg.vector([float(t) for t in x[k]])
+        np.testing.assert_array_equal(single.coefficients(), out[k])
+        padded = Multivector(alg, {**dict(zip(rotor.masks, rotor.values, strict=True)), alg.e1.masks[0]: 0.0})
+        np.testing.assert_array_equal((padded >> alg.vector(x[k].tolist())).coefficients(), out[k])
+    assert alg._parity(rotor.masks) == 0 and alg._parity(alg.e1.masks) == 1
+    assert alg._parity((0, 1)) is None
