@@ -54,6 +54,12 @@ and :mod:`~symnum.proving.gclc.checks` (the file's numeric instance: residuals, 
 
 from .checks import evaluate, model_instance, numeric_residual, swapped_conjecture
 from .conjectures import conjecture_statement
+from .reader import ANGLE_NOTE as ANGLE_NOTE
+from .reader import BISECTOR_NOTE as BISECTOR_NOTE
+from .reader import DEFAULT_T as DEFAULT_T
+from .reader import IGNORED as IGNORED
+from .reader import IGNORED_PREFIXES as IGNORED_PREFIXES
+from .reader import SUPPORTED as SUPPORTED
 from .reader import (
     GclcTheorem,
     Unsupported,
@@ -64,7 +70,9 @@ from .reader import (
     statements,
 )
 from .syntax import GclcError, parse_conjecture, ratio_number
+from .syntax import tree_points as tree_points
 
+# the names imported ``as`` themselves were public before the split, though not in __all__
 __all__ = ["GclcError", "GclcTheorem", "Unsupported", "conjecture_statement", "evaluate", "gclc_paths",
            "model_instance", "numeric_residual", "parse_conjecture", "ratio_number", "read_collection",
            "read_gclc", "read_gclc_text", "statements", "swapped_conjecture"]  # fmt: skip
