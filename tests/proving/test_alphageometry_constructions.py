@@ -13,7 +13,7 @@ import pytest
 
 from symnum.proving.alphageometry import sketch as S
 from symnum.proving.alphageometry.reader import GOALS, Construction, parse_problem, read_defs
-from symnum.proving.alphageometry.translate import Untranslatable, translate
+from symnum.proving.alphageometry.translate import FIT_TOL, Untranslatable, translate
 from symnum.proving.methods import prove_wu
 from symnum.proving.model import coordinate_model
 
@@ -71,7 +71,7 @@ def test_the_statement_is_the_figure_and_proves_the_facts(name):
     p = _problem(name)
     fig = S.draw(p, DEFS, seed=3, goal=False)
     t = translate(p, DEFS, figure=fig)
-    assert t.mismatch < 1e-9
+    assert t.mismatch < FIT_TOL
     for fact in _facts(name):
         if fact.name not in GOALS:  # s_angle, rconst: numeric facts only (checked above)
             continue
@@ -88,7 +88,7 @@ def test_s_angle_is_exact(degrees):
         args = [int(a) if a.lstrip("-").isdigit() else fig.points[a] for a in fact.args]
         assert S.residual(fact.name, args) < 1e-9
     t = translate(p, DEFS, figure=fig)
-    assert t.mismatch < 1e-9
+    assert t.mismatch < FIT_TOL
     steps = [s.call for s in t.statement.steps]
     numbers = [a for c in steps for a in c.args if not isinstance(a, str) and not hasattr(a, "args")]
     assert all(getattr(n, "is_Rational", False) for n in numbers), numbers
@@ -104,7 +104,7 @@ def test_trisect_is_a_cubic_root_the_figure_picks():
     """The trisector is a root of a cubic (three lines θ/3 + kπ/3 mod π); the figure's is the internal one."""
     t = translate(_problem("trisect"), DEFS, seed=3)
     m = coordinate_model(t.statement)
-    assert sorted(e.degree for e in m.chain)[-1] == 3 and t.mismatch < 1e-9
+    assert sorted(e.degree for e in m.chain)[-1] == 3 and t.mismatch < FIT_TOL
     assert any("root" in c and "of 3" in c for c in t.choices)
 
 
@@ -148,7 +148,7 @@ def test_a_triangle_whose_angles_are_trisected_is_drawn_from_their_thirds():
     """Morley's parametrisation: no cubic is left; the only square root is √3 (its minimal polynomial)."""
     text = MORLEY
     t = translate(parse_problem("morley", text, DEFS), DEFS)
-    assert t.mismatch < 1e-9 and t.figure.goal_residual < 1e-9
+    assert t.mismatch < FIT_TOL and t.figure.goal_residual < 1e-9
     m = coordinate_model(t.statement)
     assert [e.degree for e in m.chain if e.degree > 1] == [2]
     assert any(s.call.name == "quadratic_point" and s.call.args[2:] == (1, 0, -3) for s in t.statement.steps)

@@ -19,6 +19,7 @@ from symnum.proving.alphageometry.corpus import (
     run_ag,
 )
 from symnum.proving.alphageometry.reader import short_name
+from symnum.proving.alphageometry.translate import FIT_TOL
 from symnum.proving.methods import prove_wu
 from symnum.proving.runner import run_jobs
 from symnum.proving.statement import format_statement, parse_statement
@@ -44,7 +45,7 @@ def test_every_problem_is_translated_onto_its_figure(corpus):
     assert untranslated == {}
     for prep in corpus:
         if prep.translation is not None:
-            assert prep.translation.mismatch <= 1e-9, prep.name
+            assert prep.translation.mismatch <= FIT_TOL, prep.name
             assert prep.goal_residual <= HOLD_TOL, prep.name  # the goal on the statement's own instance
 
 

@@ -11,7 +11,8 @@ The figure decides the branch (Trinh et al. 2024: a statement is about the figur
 draws). The numeric figure (:mod:`~symnum.proving.alphageometry.sketch`) is drawn first, then the
 statement is built step by step on floats (:class:`~symnum.proving.model.FloatBackend`) and fitted to it:
 every parameter (a position on a line or a circle) takes the figure's value, every two-valued
-construction the root the figure drew, and every point is checked against the figure (1e-9). Where the
+construction the root the figure drew, and every point is compared with the figure (the largest
+relative distance is kept as ``mismatch``: within :data:`FIT_TOL` on the shipped corpus). Where the
 figure's point is a point the figure already has — a line through a known point of a circle, two
 circles through a known point — the construction is the *other* intersection, rational, with one
 branch; a hidden point equal to a known point is that point. The root each remaining quadratic takes
