@@ -20,29 +20,17 @@ def _lambda_twist(a2, b2, c2, p, q, r):
     """
     a12, a13, a23 = c2, b2, a2  # |AB|², |AC|², |BC|²
     b12, b13, b23 = -2 * p, -2 * q, -2 * r
-    s31, s23, s12 = 1 - q * q, 1 - r * r, 1 - p * p
-    blob = p * q * r - 1
     with np.errstate(all="ignore"):
-        p3 = a13 * (a23 * s31 - a13 * s23)
-        p2 = 2 * blob * a23 * a13 + a13 * (2 * a12 + a13) * s23 + a23 * (a23 - a12) * s31
-        p1 = a23 * (a13 - a23) * s12 - a12 * a12 * s23 - 2 * a12 * (blob * a23 + a13 * s23)
-        p0 = a12 * (a12 * s23 - a23 * s12)
+        p3, p2, p1, p0 = _cubic_coefficients(a12, a13, a23, p, q, r)
         inv = 1 / p3
         g = _cubic_root(p2 * inv, p1 * inv, p0 * inv)
         # The degenerate member A of the pencil of conics (rank 2: one eigenvalue is 0).
-        m00, m01, m02 = a23 * (1 - g), -a23 * p, a23 * q * g
-        m11, m12, m22 = a23 - a12 + a13 * g, r * (a12 - a13 * g), g * (a13 - a23) - a12
-        e1, e2, u, v = _eig_known_zero(m00, m01, m02, m11, m12, m22)
+        e1, e2, u, v = _eig_known_zero(*_pencil_member(g, a12, a13, a23, p, q, r))
         # the two lines of A: directions u ± s v for unit eigenvectors; u, v are not normalised here,
         # so s carries |u| / |v|
         slope = np.sqrt(np.maximum(0.0, -e2 / e1) * (_dot(u, u) / _dot(v, v)))
         s = np.stack([slope, -slope])  # (2, N): both lines at once
-        w2 = 1 / (s * v[0] - u[0])
-        w0, w1 = (u[1] - s * v[1]) * w2, (u[2] - s * v[2]) * w2
-        d13 = a13 - a12
-        k = 1 / ((d13 * w1 - a12 * b13) * w1 - a12)
-        bb = (a13 * b12 * w1 - a12 * b13 * w0 + 2 * d13 * w0 * w1) * k
-        cc = ((d13 * w0 + a13 * b12) * w0 + a13) * k
+        w0, w1, bb, cc = _line_quadratic(s, u, v, a12, a13, b12, b13)
         tau = _quadratic_roots(bb, cc)  # (2 roots, 2 lines, N); NaN where complex
         lam = np.empty((3, 2, 2, len(a2)))
         np.sqrt(a23 / (tau * (b23 + tau) + 1), out=lam[1])
@@ -50,6 +38,53 @@ def _lambda_twist(a2, b2, c2, p, q, r):
         np.multiply(w0, lam[1], out=lam[0])
         lam[0] += w1 * lam[2]
     return lam.reshape(3, 4, -1)
+
+
+# The formulas below serve arrays (here) and Python floats (the single-instance path, _p3p_single): one
+# text, one order of operations, the same bits.
+
+
+def _cubic_coefficients(a12, a13, a23, p, q, r):
+    """p3, p2, p1, p0 of the cubic whose root makes the pencil of the quadrics of (2.1) degenerate."""
+    s31, s23, s12 = 1 - q * q, 1 - r * r, 1 - p * p
+    blob = p * q * r - 1
+    p3 = a13 * (a23 * s31 - a13 * s23)
+    p2 = 2 * blob * a23 * a13 + a13 * (2 * a12 + a13) * s23 + a23 * (a23 - a12) * s31
+    p1 = a23 * (a13 - a23) * s12 - a12 * a12 * s23 - 2 * a12 * (blob * a23 + a13 * s23)
+    p0 = a12 * (a12 * s23 - a23 * s12)
+    return p3, p2, p1, p0
+
+
+def _pencil_member(g, a12, a13, a23, p, q, r):
+    """The entries m00, m01, m02, m11, m12, m22 of the member of the pencil at the cubic's root g."""
+    return (
+        a23 * (1 - g),
+        -a23 * p,
+        a23 * q * g,
+        a23 - a12 + a13 * g,
+        r * (a12 - a13 * g),
+        g * (a13 - a23) - a12,
+    )
+
+
+def _line_quadratic(s, u, v, a12, a13, b12, b13):
+    """On the line of direction u − s v: x1 = w0 x2 + w1 x3, and the quadratic τ² + bb τ + cc in
+    τ = x3 / x2 (returns w0, w1, bb, cc)."""
+    w2 = 1 / (s * v[0] - u[0])
+    w0, w1 = (u[1] - s * v[1]) * w2, (u[2] - s * v[2]) * w2
+    d13 = a13 - a12
+    k = 1 / ((d13 * w1 - a12 * b13) * w1 - a12)
+    bb = (a13 * b12 * w1 - a12 * b13 * w0 + 2 * d13 * w0 * w1) * k
+    cc = ((d13 * w0 + a13 * b12) * w0 + a13) * k
+    return w0, w1, bb, cc
+
+
+def _shifted_adjugate(e, m00, m01, m02, m11, m12, m22):
+    """The adjugate of A − eI (symmetric): c00, c11, c22, c01, c02, c12."""
+    b00, b11, b22 = m00 - e, m11 - e, m22 - e
+    c00, c11, c22 = b11 * b22 - m12 * m12, b00 * b22 - m02 * m02, b00 * b11 - m01 * m01
+    c01, c02, c12 = m02 * m12 - m01 * b22, m01 * m12 - m02 * b11, m01 * m02 - b00 * m12
+    return c00, c11, c22, c01, c02, c12
 
 
 def _cubic_root(b, c, d, iterations=2):
@@ -84,9 +119,7 @@ def _eig_known_zero(m00, m01, m02, m11, m12, m22):
     e1, e2 = _quadratic_pair(-tr, minors)  # the first has the larger modulus
     vecs = []
     for e in (e1, e2):
-        b00, b11, b22 = m00 - e, m11 - e, m22 - e
-        c00, c11, c22 = b11 * b22 - m12 * m12, b00 * b22 - m02 * m02, b00 * b11 - m01 * m01
-        c01, c02, c12 = m02 * m12 - m01 * b22, m01 * m12 - m02 * b11, m01 * m02 - b00 * m12
+        c00, c11, c22, c01, c02, c12 = _shifted_adjugate(e, m00, m01, m02, m11, m12, m22)
         d0, d1, d2 = np.abs(c00), np.abs(c11), np.abs(c22)
         # blend instead of np.where (3× dearer): c + w (c' − c) is c' to rounding of the larger |c'|
         one = (d1 > d0).astype(float)

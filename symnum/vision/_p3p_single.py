@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from ._p3p_common import COLLINEAR, ILL_POSED, NO_MORE, NOT_FINITE, UNVERIFIABLE, Poses
+from ._p3p_lambda_twist import _cubic_coefficients, _line_quadratic, _pencil_member, _shifted_adjugate
 
 EPS = float(np.finfo(float).eps)
 ROUNDING_FACTOR = 20  # as in _p3p_poses (the bound of the rounding of R X_i + t)
@@ -173,32 +174,24 @@ def _lambda_twist(a2, b2, c2, p, q, r):
     root is complex."""
     a12, a13, a23 = c2, b2, a2
     b12, b13, b23 = -2 * p, -2 * q, -2 * r
-    s31, s23, s12 = 1 - q * q, 1 - r * r, 1 - p * p
-    blob = p * q * r - 1
-    p3 = a13 * (a23 * s31 - a13 * s23)
-    p2 = 2 * blob * a23 * a13 + a13 * (2 * a12 + a13) * s23 + a23 * (a23 - a12) * s31
-    p1 = a23 * (a13 - a23) * s12 - a12 * a12 * s23 - 2 * a12 * (blob * a23 + a13 * s23)
-    p0 = a12 * (a12 * s23 - a23 * s12)
+    p3, p2, p1, p0 = _cubic_coefficients(a12, a13, a23, p, q, r)
     inv = 1 / p3
     g = _cubic_root(p2 * inv, p1 * inv, p0 * inv)
-    m00, m01, m02 = a23 * (1 - g), -a23 * p, a23 * q * g
-    m11, m12, m22 = a23 - a12 + a13 * g, r * (a12 - a13 * g), g * (a13 - a23) - a12
+    m = _pencil_member(g, a12, a13, a23, p, q, r)
     # _eig_known_zero: the two non-zero eigenvalues, then an adjugate column for each (blended, as numpy)
+    m00, m01, m02, m11, m12, m22 = m
     b = -(m00 + m11 + m22)
     c = m00 * m11 - m01 * m01 + m00 * m22 - m02 * m02 + m11 * m22 - m12 * m12
     e1 = -0.5 * (b + math.copysign(_sqrt(_max(b * b - 4 * c, 0.0)), b))
     e2 = c / e1
-    x0, x1, x2 = _adjugate_column(e1, m00, m01, m02, m11, m12, m22)
-    y0, y1, y2 = _adjugate_column(e2, m00, m01, m02, m11, m12, m22)
-    slope = _sqrt(_max(0.0, -e2 / e1) * ((x0 * x0 + x1 * x1 + x2 * x2) / (y0 * y0 + y1 * y1 + y2 * y2)))
-    d13 = a13 - a12
+    u, v = _adjugate_column(e1, m), _adjugate_column(e2, m)
+    slope = _sqrt(
+        _max(0.0, -e2 / e1)
+        * ((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))
+    )
     lines = []
     for s in (slope, -slope):
-        w2 = 1 / (s * y0 - x0)
-        w0, w1 = (x1 - s * y1) * w2, (x2 - s * y2) * w2
-        k = 1 / ((d13 * w1 - a12 * b13) * w1 - a12)
-        bb = (a13 * b12 * w1 - a12 * b13 * w0 + 2 * d13 * w0 * w1) * k
-        cc = ((d13 * w0 + a13 * b12) * w0 + a13) * k
+        w0, w1, bb, cc = _line_quadratic(s, u, v, a12, a13, b12, b13)
         disc = bb * bb - 4 * cc  # _quadratic_roots: NaN roots where complex
         if disc >= 0:
             big = math.copysign(math.sqrt(disc), bb)
@@ -217,11 +210,9 @@ def _lambda_twist(a2, b2, c2, p, q, r):
     return out
 
 
-def _adjugate_column(e, m00, m01, m02, m11, m12, m22):
+def _adjugate_column(e, m):
     """The eigenvector of e: the adjugate column of A − eI of largest diagonal entry, blended as numpy."""
-    b00, b11, b22 = m00 - e, m11 - e, m22 - e
-    c00, c11, c22 = b11 * b22 - m12 * m12, b00 * b22 - m02 * m02, b00 * b11 - m01 * m01
-    c01, c02, c12 = m02 * m12 - m01 * b22, m01 * m12 - m02 * b11, m01 * m02 - b00 * m12
+    c00, c11, c22, c01, c02, c12 = _shifted_adjugate(e, *m)
     d0, d1, d2 = abs(c00), abs(c11), abs(c22)
     one = 1.0 if d1 > d0 else 0.0
     col0, col1, col2 = c00 + one * (c01 - c00), c01 + one * (c11 - c01), c02 + one * (c12 - c02)
