@@ -95,7 +95,7 @@ def _short(p, width=90):
     return text if len(text) <= width else text[: width - 3] + "..."
 
 
-def _factors(p, order=None):
+def _factors(p):
     """Non-constant factors of an initial (the NDG conditions it stands for; engine elements)."""
     if p.raw.is_constant():
         return []

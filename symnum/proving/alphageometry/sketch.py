@@ -458,7 +458,7 @@ def _draw_clause(clause, defs, points, rng):
         raise Unsupported(f"{clause}: the sketch draws {len(new)} points for {len(clause.points)}")
     for k, name in enumerate(clause.points):
         if name in clause.fixed:  # fixed coordinates: free points take them, loci the nearest point
-            new[k] = _fix(complex(*clause.fixed[name]), objs, new[k])
+            new[k] = _fix(complex(*clause.fixed[name]), objs)
     if _too_close(new, existing):
         raise SketchError("a new point is too close to the figure")
     if _too_far(new, existing):
@@ -466,7 +466,8 @@ def _draw_clause(clause, defs, points, rng):
     return dict(zip(clause.points, new, strict=True)), how
 
 
-def _fix(z, objs, drawn):
+def _fix(z, objs):
+    """The point of the loci `objs` nearest the fixed coordinates `z` (`z` itself for a free point)."""
     if all(isinstance(o, complex) for o in objs):
         return z
     if len(objs) == 1:

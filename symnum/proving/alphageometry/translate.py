@@ -180,7 +180,7 @@ def translate(problem, defs, figure=None, seed=0):
     figure = figure if figure is not None else S.draw(problem, defs, seed=seed)
     names = point_names(problem)
     e = _Emitter(figure, names)
-    at, e.frame = _angle_frame(problem, defs)
+    at, e.frame = _angle_frame(problem)
     for k, clause in enumerate(problem.clauses):
         if k == at:
             e.frame.emit(e)

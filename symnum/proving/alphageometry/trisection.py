@@ -9,7 +9,7 @@ Examples
 >>> from symnum.proving.alphageometry.reader import parse_problem, read_defs
 >>> defs = read_defs()
 >>> text = "a b c = triangle a b c; x y = trisect x y a b c; z t = trisect z t b c a ? coll a x c"
->>> at, frame = _angle_frame(parse_problem("demo", text, defs), defs)
+>>> at, frame = _angle_frame(parse_problem("demo", text, defs))
 >>> at, frame.points
 (0, ['a', 'b', 'c'])
 """
@@ -128,7 +128,7 @@ class _AngleFrame:
         return x, second
 
 
-def _angle_frame(problem, defs):
+def _angle_frame(problem):
     """The triangle clause to draw in the angle frame: three free points whose angles are trisected later."""
     for k, clause in enumerate(problem.clauses):
         if len(clause.constructions) == 1 and clause.constructions[0].name == "triangle":
