@@ -102,12 +102,15 @@ class InputSpec:
         return [given[n] for n in self.names]
 
     def columns(self, arrays, dtype=None):
-        """One array per flat argument: each input checked against its trailing shape, then flattened.
+        """``(one array per flat argument, batch shape)``: each input checked against its trailing shape,
+        then flattened.
 
         `dtype` (numpy backend) is the common dtype; each input is then one contiguous copy of shape
-        ``(size,) + batch``, whose rows the kernel can run block by block (``kernels.CHUNK``).
+        ``(size,) + batch``, whose rows the kernel can run block by block (``kernels.CHUNK``), and an
+        unbatched input gives numpy scalars (their arithmetic costs a tenth of 0-d arrays': one call on
+        one instance stays cheap).
         """
-        columns = []
+        columns, batches = [], []
         for name, shape, size, value in zip(self.names, self.shapes, self._sizes, arrays, strict=True):
             a = np.asarray(value)
             if a.shape[a.ndim - len(shape) :] != shape or a.ndim < len(shape):
@@ -115,14 +118,27 @@ class InputSpec:
                     f"input {name!r}: expected an array of shape batch + {shape}, got shape {a.shape}"
                 )
             batch = a.shape[: a.ndim - len(shape)]
-            flat = np.moveaxis(a.reshape(batch + (size,)), -1, 0)
-            if dtype is not None:
-                try:
-                    flat = np.ascontiguousarray(flat, dtype=dtype)
-                except (TypeError, ValueError):
-                    raise TypeError(f"input {name!r}: expected numbers, got {a.dtype} entries") from None
-            columns.extend(flat[i, ...] for i in range(size))  # arrays, also for an unbatched input
-        return columns
+            batches.append(batch)
+            flat = a.reshape(batch + (size,))
+            if batch:
+                flat = flat.transpose((len(batch), *range(len(batch))))  # (size,) + batch
+            if dtype is None:  # object arrays (mpmath): 0-d arrays, not bare Python objects
+                columns.extend(flat[i, ...] for i in range(size))
+                continue
+            try:
+                columns.extend(np.ascontiguousarray(flat, dtype=dtype))
+            except (TypeError, ValueError):
+                raise TypeError(f"input {name!r}: expected numbers, got {a.dtype} entries") from None
+        return columns, self._batch(batches)
+
+    def _batch(self, batches):
+        if all(b == batches[0] for b in batches[1:]):
+            return batches[0] if batches else ()
+        try:
+            return np.broadcast_shapes(*batches)
+        except ValueError:
+            given = ", ".join(f"{n}: {b}" for n, b in zip(self.names, batches, strict=True))
+            raise ValueError(f"the inputs' batch shapes do not broadcast ({given})") from None
 
 
 def _read_input(name, given):

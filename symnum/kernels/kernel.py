@@ -73,9 +73,10 @@ class Kernel:
         if self.inputs is not None:
             arrays = self.inputs.arrays(values, named)
             if self.backend == "mpmath":
-                return self._call_mpmath(self.inputs.columns(arrays))
+                return self._call_mpmath(self.inputs.columns(arrays)[0])
             complex_in = self.is_complex or any(np.iscomplexobj(a) for a in arrays)
-            return self._call_numpy(self.inputs.columns(arrays, np.complex128 if complex_in else np.float64))
+            dtype = np.dtype(np.complex128 if complex_in else np.float64)
+            return self._run_numpy(*self.inputs.columns(arrays, dtype), dtype)
         if named:
             raise TypeError(f"kernel arguments are positional; {', '.join(named)} given by name")
         if len(values) != len(self.args):
@@ -89,7 +90,10 @@ class Kernel:
         complex_in = self.is_complex or any(a.dtype.kind == "c" for a in arrays)
         dtype = np.dtype(np.complex128 if complex_in else np.float64)
         arrays = [a if a.dtype == dtype else a.astype(dtype) for a in arrays]
-        batch = self._batch_shape(arrays)
+        return self._run_numpy(arrays, self._batch_shape(arrays), dtype)
+
+    def _run_numpy(self, arrays, batch, dtype):
+        """The generated code on `arrays` of one `dtype` whose shapes broadcast to `batch`."""
         if _chunkable(arrays, batch):
             return self._call_chunked(arrays, batch, dtype)
         if self.shape == ():

@@ -66,7 +66,7 @@ def test_the_wrong_trailing_shape_is_named():
         k(np.zeros((5, 4, 3)), np.zeros(4))
     with pytest.raises(ValueError, match=r"input 'a': .* batch \+ \(4,\), got shape \(\)"):
         k(np.zeros((3, 4)), 1.0)
-    with pytest.raises(ValueError, match="do not broadcast"):
+    with pytest.raises(ValueError, match=r"batch shapes do not broadcast \(P: \(2,\), a: \(3,\)\)"):
         k(np.zeros((2, 3, 4)), np.zeros((3, 4)))
 
 
