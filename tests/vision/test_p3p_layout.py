@@ -1,0 +1,68 @@
+"""The layout of P3P after its split (issue 18, items 1 and 2): every public name where it was documented,
+the régionnement in its own module, each module under 700 lines, no import circle among them, and the
+multiplication matrix and the Newton polish taken from symnum.polys."""
+
+import ast
+from pathlib import Path
+
+from symnum import polys
+from symnum.vision import _p3p_distances, _p3p_macaulay, p3p, p3p_regions
+
+VISION = Path(p3p.__file__).parent
+MODULES = sorted([VISION / "p3p.py", VISION / "p3p_regions.py", *VISION.glob("_p3p_*.py")])
+REGIONS = [
+    "coplanar_rays",
+    "zero_crossing_angles",
+    "jacobian_det",
+    "jacobian_det_formula",
+    "h_function",
+    "phi_jacobian_det",
+    "complex_roots",
+    "count_grid",
+    "change_points",
+    "island_vertices",
+]
+
+
+def test_public_names_stay_in_symnum_vision_p3p():
+    assert len(p3p.__all__) == 20
+    missing = [name for name in p3p.__all__ if not hasattr(p3p, name)]
+    assert missing == []
+    # the régionnement is its own module; the front door re-exports the same objects
+    assert all(getattr(p3p, name) is getattr(p3p_regions, name) for name in REGIONS)
+    assert set(REGIONS) <= set(p3p.__all__)
+
+
+def test_each_module_under_700_lines():
+    sizes = {path.name: len(path.read_text().splitlines()) for path in MODULES}
+    assert len(sizes) == 8 and max(sizes.values()) <= 700, sizes
+
+
+def _imports(path):
+    """The P3P modules `path` imports at module level (relative imports within symnum.vision)."""
+    names = set()
+    for node in ast.parse(path.read_text()).body:
+        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module:
+            names.add(node.module)
+    return {name for name in names if "p3p" in name}
+
+
+def test_no_import_circle():
+    graph = {path.stem: _imports(path) for path in MODULES}
+    assert graph["_p3p_common"] == set()  # the bottom layer
+
+    def reaches(start, target, seen=()):
+        return any(n == target or (n not in seen and reaches(n, target, (*seen, n))) for n in graph[start])
+
+    assert [name for name in graph if reaches(name, name)] == []
+    assert "p3p" not in set().union(*graph.values())  # nothing below the front door imports it
+
+
+def test_macaulay_and_newton_come_from_polys():
+    m, basis, size = _p3p_macaulay.multiplication_matrix()
+    system, gens = polys.systems.p3p()
+    mac = polys.macaulay_matrix(system, gens, f0=gens[0], params=polys.systems.P3P_PARAMS)
+    assert (size, basis) == (mac.size, list(mac.basis))
+    assert (m - polys.multiplication_matrix(mac)).applyfunc(lambda e: e.cancel()).is_zero_matrix
+    source = Path(_p3p_distances.__file__).read_text()
+    assert "from symnum.polys.newton import newton" in source and source.count("for _ in range") == 0
