@@ -4,7 +4,9 @@
 The instances: generic, coplanar and right-angle (Lambda Twist's protocol, :func:`p3p.random_instances`)
 plus degenerate ones (collinear points, parallel bearings, NaN, points far from their origin). For each
 method of :func:`p3p.poses` and :func:`p3p.distances` it stores R, t, mask, residual and the per-instance
-code; for the régionnement helpers it stores :func:`p3p.complex_roots` and :func:`p3p.h_function`.
+code; for the régionnement helpers it stores :func:`p3p.complex_roots` and :func:`p3p.h_function`. With
+``--compare`` it also calls :func:`p3p.poses` on each instance alone (the single-instance path) and
+compares those with the saved batched ``fast`` results.
 
 Solutions are compared as sets per instance (the order of the slots of ``poses`` is free): each valid
 solution of one run is matched to the nearest valid one of the other, and the largest such distance is
@@ -39,9 +41,14 @@ def instances(n, seed):
     return np.concatenate([w for w, _ in parts]), np.concatenate([v for _, v in parts])
 
 
-def run(n, seed):
+def run(n, seed, single=False):
     world, y = instances(n, seed)
     out = {"world": world, "y": y}
+    if single:  # one call per instance, stacked as a batch would be
+        calls = [p3p.poses(world[k], y[k]) for k in range(len(world))]
+        for i, name in enumerate(("R", "t", "mask")):
+            out[f"single_{name}"] = np.stack([c[i] for c in calls])
+        out["single_code"] = np.array([c.code for c in calls])
     for method in p3p.METHODS:
         res = p3p.poses(world, y, method=method)
         out[f"poses_{method}_R"], out[f"poses_{method}_t"], out[f"poses_{method}_mask"] = res
@@ -107,6 +114,20 @@ def compare(before, after):
             f"  max rel. diff (slot by slot) {diff:.3e}"
         )
         ok &= same_mask and codes_equal and diff <= 1e-12
+    if "single_R" in after:
+        key = "poses_fast"
+        same_mask = np.array_equal(before[key + "_mask"], after["single_mask"])
+        codes_equal = np.array_equal(before[key + "_code"], after["single_code"])
+        sol = [
+            np.concatenate([R.reshape(-1, 4, 9), t], axis=-1)
+            for R, t in ((before[key + "_R"], before[key + "_t"]), (after["single_R"], after["single_t"]))
+        ]
+        dist = _set_distance(sol[0], before[key + "_mask"], sol[1], after["single_mask"], scale)
+        print(
+            f"poses one call per instance vs batched fast before: masks equal {same_mask}  codes equal"
+            f" {codes_equal}  max rel. diff (R, t) {dist.max():.3e}"
+        )
+        ok &= same_mask and codes_equal and dist.max() <= 1e-12
     r0, r1 = before["complex_roots"], after["complex_roots"]
     rel = np.nanmax(np.abs(r0 - r1) / np.abs(r0).max(axis=(-2, -1), keepdims=True))
     h0, h1 = before["h"], after["h"]
@@ -127,7 +148,7 @@ def main(argv=None):
     parser.add_argument("--file", default="/tmp/p3p_before.npz")
     parser.add_argument("--compare", action="store_true", help="rerun and compare with --file")
     args = parser.parse_args(argv)
-    out = run(args.n, args.seed)
+    out = run(args.n, args.seed, single=args.compare)
     if args.compare:
         with np.load(args.file) as saved:
             return 0 if compare(dict(saved), out) else 1
