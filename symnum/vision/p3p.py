@@ -30,7 +30,8 @@ polish (three kept steps, a polar step on R, the exact check) before being accep
 This module is the front door; the pieces live beside it, one concern each: ``_p3p_common`` (reasons,
 result tuples, 3-vectors), ``_p3p_macaulay`` (M_{f0} from :mod:`symnum.polys`, the eigen route),
 ``_p3p_lambda_twist``, ``_p3p_distances`` (the polish by :func:`symnum.polys.newton.newton` and
-:func:`distances`), ``_p3p_poses`` (batched :func:`poses`) and :mod:`symnum.vision.p3p_regions` (the
+:func:`distances`), ``_p3p_poses`` (batched :func:`poses`), ``_p3p_single`` (:func:`poses` on one instance
+in plain Python floats, the batched results to the last bit) and :mod:`symnum.vision.p3p_regions` (the
 régionnement, §2.1.2).
 """
 
