@@ -26,27 +26,31 @@ def _equations(l1, l2, l3, a2, b2, c2, p, q, r):
     )
 
 
-def _newton_correction(dist, par, f=None):
-    """The Newton step J⁻¹ f of (2.1) at dist = (PA, PB, PC) (3, M), the 3×3 Jacobian solved in closed form.
+def _newton_increments(l1, l2, l3, a2, b2, c2, p, q, r, f=None):
+    """The Newton step J⁻¹ f of (2.1) at (PA, PB, PC) = (l1, l2, l3), the 3×3 Jacobian solved in closed
+    form; arrays or Python floats alike (the single-instance path uses it too: one text, the same bits).
 
     Jacobian rows ∂f1 = (j11, j12, 0), ∂f2 = (j21, 0, j23), ∂f3 = (0, j32, j33), written by halves. `f`:
-    the values of (2.1) at dist if the caller has them (:func:`_equations`), else they are computed from
+    the values of (2.1) there if the caller has them (:func:`_equations`), else they are computed from
     the Jacobian's products."""
-    a2, b2, c2, p, q, r = par
-    l1, l2, l3 = dist
+    j11, j12 = l1 - p * l2, l2 - p * l1  # halves of the Jacobian entries
+    j21, j23 = l1 - q * l3, l3 - q * l1
+    j32, j33 = l2 - r * l3, l3 - r * l2
+    if f is None:  # (2.1) through the same products: f1 = l1 (l1 − p l2) + l2 (l2 − p l1) − c², ...
+        f = l1 * j11 + l2 * j12 - c2, l1 * j21 + l3 * j23 - b2, l2 * j32 + l3 * j33 - a2
+    f1, f2, f3 = f
+    inv = 0.5 / (-j11 * j23 * j32 - j12 * j21 * j33)
+    return (
+        (-j23 * j32 * f1 - j12 * j33 * f2 + j12 * j23 * f3) * inv,
+        (-j21 * j33 * f1 + j11 * j33 * f2 - j11 * j23 * f3) * inv,
+        (j21 * j32 * f1 - j11 * j32 * f2 - j12 * j21 * f3) * inv,
+    )
+
+
+def _newton_correction(dist, par, f=None):
+    """:func:`_newton_increments` at dist = (PA, PB, PC) (3, M), as one array (3, M)."""
     with np.errstate(all="ignore"):  # candidates may hold inf/NaN: they fail the residual test later
-        j11, j12 = l1 - p * l2, l2 - p * l1  # halves of the Jacobian entries
-        j21, j23 = l1 - q * l3, l3 - q * l1
-        j32, j33 = l2 - r * l3, l3 - r * l2
-        if f is None:  # (2.1) through the same products: f1 = l1 (l1 − p l2) + l2 (l2 − p l1) − c², ...
-            f = l1 * j11 + l2 * j12 - c2, l1 * j21 + l3 * j23 - b2, l2 * j32 + l3 * j33 - a2
-        f1, f2, f3 = f
-        inv = 0.5 / (-j11 * j23 * j32 - j12 * j21 * j33)
-        out = np.empty((3,) + np.shape(inv), dtype=np.result_type(inv))
-        np.multiply(-j23 * j32 * f1 - j12 * j33 * f2 + j12 * j23 * f3, inv, out=out[0])
-        np.multiply(-j21 * j33 * f1 + j11 * j33 * f2 - j11 * j23 * f3, inv, out=out[1])
-        np.multiply(j21 * j32 * f1 - j11 * j32 * f2 - j12 * j21 * f3, inv, out=out[2])
-    return out
+        return np.array(_newton_increments(*dist, *par, f))
 
 
 def _newton_step(dist, par):

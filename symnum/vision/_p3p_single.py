@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from ._p3p_common import COLLINEAR, ILL_POSED, NO_MORE, NOT_FINITE, UNVERIFIABLE, Poses
+from ._p3p_distances import _newton_increments
 from ._p3p_lambda_twist import _cubic_coefficients, _line_quadratic, _pencil_member, _shifted_adjugate
 
 EPS = float(np.finfo(float).eps)
@@ -68,17 +69,9 @@ def _solve(X, Y, tol):
     for l1, l2, l3 in _lambda_twist(a2, b2, c2, p, q, r):
         if not (l1 > 0 and l2 > 0 and l3 > 0):
             continue
-        # one Newton step on (2.1): _p3p_distances._newton_correction, f from the Jacobian's products
-        j11, j12 = l1 - p * l2, l2 - p * l1
-        j21, j23 = l1 - q * l3, l3 - q * l1
-        j32, j33 = l2 - r * l3, l3 - r * l2
-        e1, e2, e3 = l1 * j11 + l2 * j12 - c2, l1 * j21 + l3 * j23 - b2, l2 * j32 + l3 * j33 - a2
-        inv = 0.5 / (-j11 * j23 * j32 - j12 * j21 * j33)
-        l1, l2, l3 = (
-            l1 - (-j23 * j32 * e1 - j12 * j33 * e2 + j12 * j23 * e3) * inv,
-            l2 - (-j21 * j33 * e1 + j11 * j33 * e2 - j11 * j23 * e3) * inv,
-            l3 - (j21 * j32 * e1 - j11 * j32 * e2 - j12 * j21 * e3) * inv,
-        )
+        # one Newton step on (2.1), f from the Jacobian's products (as _p3p_distances._newton_step)
+        dx1, dx2, dx3 = _newton_increments(l1, l2, l3, a2, b2, c2, p, q, r)
+        l1, l2, l3 = l1 - dx1, l2 - dx2, l3 - dx3
         # the pose R = Y X⁻¹ and the bound of its violation: _p3p_poses._pose_and_bound
         c00, c01, c02 = l1 * u0, l1 * u1, l1 * u2
         c10, c11, c12 = l2 * v0, l2 * v1, l2 * v2
