@@ -10,18 +10,12 @@ from symnum.vision import _p3p_distances, _p3p_macaulay, p3p, p3p_regions
 
 VISION = Path(p3p.__file__).parent
 MODULES = sorted([VISION / "p3p.py", VISION / "p3p_regions.py", *VISION.glob("_p3p_*.py")])
-REGIONS = [
-    "coplanar_rays",
-    "zero_crossing_angles",
-    "jacobian_det",
-    "jacobian_det_formula",
-    "h_function",
-    "phi_jacobian_det",
-    "complex_roots",
-    "count_grid",
-    "change_points",
-    "island_vertices",
-]
+# the régionnement: every public function defined in its module
+REGIONS = sorted(
+    name
+    for name, value in vars(p3p_regions).items()
+    if not name.startswith("_") and getattr(value, "__module__", None) == p3p_regions.__name__
+)
 
 
 def test_public_names_stay_in_symnum_vision_p3p():
@@ -29,6 +23,7 @@ def test_public_names_stay_in_symnum_vision_p3p():
     missing = [name for name in p3p.__all__ if not hasattr(p3p, name)]
     assert missing == []
     # the régionnement is its own module; the front door re-exports the same objects
+    assert len(REGIONS) == 10 and "count_grid" in REGIONS and "h_function" in REGIONS
     assert all(getattr(p3p, name) is getattr(p3p_regions, name) for name in REGIONS)
     assert set(REGIONS) <= set(p3p.__all__)
 
