@@ -70,11 +70,11 @@ class TextCursor:
         """
         if pattern is None:
             return self.text[self.offset : self.offset + 1]
-        return re.compile(pattern).match(self.text, self.offset)
+        return _compiled(pattern).match(self.text, self.offset)
 
     def match(self, pattern):
         """The match of `pattern` (a regex or its source) at the offset, moving past it (None: no move)."""
-        m = re.compile(pattern).match(self.text, self.offset)
+        m = _compiled(pattern).match(self.text, self.offset)
         if m is not None:
             self.offset = m.end()
         return m
@@ -90,6 +90,8 @@ class TextCursor:
         offset = self.offset if offset is None else offset
         if self._line_starts is None:
             self._line_starts = [0] + [m.end() for m in re.finditer("\n", self.text)]
+        if len(self._line_starts) == 1:  # one line (the usual piece): no search
+            return self.first_line, offset + self.first_column
         k = bisect.bisect_right(self._line_starts, offset) - 1
         column = offset - self._line_starts[k] + (self.first_column if k == 0 else 1)
         return self.first_line + k, column
@@ -102,3 +104,8 @@ class TextCursor:
     def error(self, message, offset=None):
         """Raise the reader's error class with `message` at `offset` (default: the cursor's)."""
         raise self.exception(message, offset)
+
+
+def _compiled(pattern):
+    """`pattern` compiled (a compiled one as it is: the lexers' inner loops skip ``re``'s cache lookup)."""
+    return re.compile(pattern) if isinstance(pattern, str) else pattern

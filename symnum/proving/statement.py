@@ -114,7 +114,9 @@ HEADERS = ("theorem", "expect", "source", "note", "normalize", "figure")
 _FIGURE_PAIR = re.compile(r"\s*([A-Za-z_][A-Za-z_0-9']*)\s*=\s*([-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,?")
 
 _SPACE = re.compile(r"\s*")
-_TOKEN = re.compile(r"(?P<number>\d+(?:\.\d+)?)|(?P<name>[A-Za-z_][A-Za-z_0-9']*)|(?P<op>\*\*|[-+*/^(),=:])")
+_TOKEN = re.compile(
+    r"\s*(?:(?P<number>\d+(?:\.\d+)?)|(?P<name>[A-Za-z_][A-Za-z_0-9']*)|(?P<op>\*\*|[-+*/^(),=:])|(?P<end>\Z))"
+)
 
 
 class StatementSyntaxError(InputError):
@@ -204,11 +206,11 @@ def tokenize(text, line=1, path="<text>", start=0):
     cur = TextCursor(text.split("#", 1)[0], path, StatementSyntaxError, line=line)
     cur.advance(start)
     tokens = []
-    while cur.match(_SPACE) and not cur.at_end():
-        m = cur.match(_TOKEN)
+    while (m := cur.match(_TOKEN)) is None or m.lastgroup != "end":
         if m is None:
+            cur.match(_SPACE)
             cur.error(f"unexpected character {cur.peek()!r}")
-        tokens.append((m.lastgroup, m.group(), cur.line_column(m.start())[1]))
+        tokens.append((m.lastgroup, m.group(m.lastgroup), cur.line_column(m.start(m.lastgroup))[1]))
     return tokens
 
 

@@ -40,10 +40,8 @@ _NUMBER = re.compile(r"^[-+]?(\d+(\.\d*)?|\.\d+)$")
 
 
 def _words(text):
-    cur, words = TextCursor(text), []
-    while (m := cur.match(_WORD)) is not None:
-        words.append(m.group(1))
-    return words
+    """The words and braces of one line (no place to report: a command's errors name its line)."""
+    return [m.group(1) for m in _WORD.finditer(text)]
 
 
 def _number(text):
