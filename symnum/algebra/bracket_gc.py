@@ -38,16 +38,9 @@ import itertools
 import sympy
 
 from symnum import kernels
-from symnum.algebra.brackets import (
-    BracketKernel,
-    BracketPolynomial,
-    _split,
-    bracket,
-    constant,
-    point_key,
-    sort_with_sign,
-    to_sympy,
-)
+from symnum.algebra.bracket_eval import BracketKernel, to_sympy
+from symnum.algebra.bracket_points import point_key, sort_with_sign
+from symnum.algebra.bracket_ring import BracketPolynomial, _split, bracket, constant
 
 __all__ = ["GCExpression", "point", "points", "join", "meet"]
 

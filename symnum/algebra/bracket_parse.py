@@ -28,7 +28,7 @@ import re
 
 import sympy
 
-from symnum.algebra import brackets as _b
+from symnum.algebra import bracket_ring as _b
 from symnum.errors import InputError
 
 _NAME = re.compile(r"[^\W\d_][\w']*|∞\d+")

@@ -36,7 +36,8 @@ import sympy
 
 from symnum._sympy import as_sympy
 from symnum.algebra.bracket_gc import GCExpression, join
-from symnum.algebra.brackets import INFINITY, _split, constant, dot
+from symnum.algebra.bracket_points import INFINITY
+from symnum.algebra.bracket_ring import _split, constant, dot
 
 __all__ = [
     "BracketRatio",

@@ -39,7 +39,8 @@ import random
 import sympy
 
 from symnum._sympy import as_sympy
-from symnum.algebra.brackets import BracketPolynomial, _is_zero, point_key, sort_with_sign
+from symnum.algebra.bracket_points import point_key, sort_with_sign
+from symnum.algebra.bracket_ring import BracketPolynomial, _is_zero, _split, bracket
 
 __all__ = [
     "straighten",
@@ -61,8 +62,6 @@ def letter_order(p, order=None):
     >>> letter_order(parse("[abc][ade]"), order="ed")
     ('e', 'd', 'a', 'b', 'c')
     """
-    from symnum.algebra.brackets import _split
-
     first = tuple(_split(order)) if order is not None else ()
     rest = sorted(p.points() - set(first), key=point_key)
     return first + tuple(rest)
@@ -215,8 +214,6 @@ def grassmann_plucker(prefix, w, suffix):
     >>> straighten(grassmann_plucker("ab", "cdefg", "h")) == 0
     True
     """
-    from symnum.algebra.brackets import _split, bracket
-
     prefix, w, suffix = _split(prefix), _split(w), _split(suffix)
     d = len(prefix) + len(suffix) + 1
     if len(w) != d + 1:
