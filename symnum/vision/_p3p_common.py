@@ -6,6 +6,8 @@ Bondyfalat 2000, §2.1; used by :mod:`symnum.vision.p3p` and its solver modules.
 import numpy as np
 
 METHODS = ("fast", "macaulay")
+EPS = float(np.finfo(float).eps)
+ROUNDING_FACTOR = 20  # ≥ 2√3 · 3 · √3 = 18: the rounding of R X_i + t as a violation (_p3p_poses)
 CHUNK = 4096  # instances per pass: the working set stays in cache
 
 #: Why a solution slot is masked out (index = the code in the results' ``reason``).

@@ -6,8 +6,10 @@ import numpy as np
 
 from ._p3p_common import (
     CHUNK,
+    EPS,
     ILL_POSED,
     NO_MORE,
+    ROUNDING_FACTOR,
     UNVERIFIABLE,
     Poses,
     _cofactors,
@@ -20,9 +22,6 @@ from ._p3p_common import (
 from ._p3p_distances import _newton_step, _polish, _slots, _solve_flat
 from ._p3p_lambda_twist import _lambda_twist
 from ._p3p_single import poses_single
-
-EPS = np.finfo(float).eps
-ROUNDING_FACTOR = 20  # ≥ 2√3 · 3 · √3 = 18, see _pose_and_bound
 
 # ---------------------------------------------------------------------------------------------------
 # Poses: vectors are tuples of three component arrays, so every operation is one elementwise pass

@@ -14,12 +14,10 @@ import math
 
 import numpy as np
 
-from ._p3p_common import COLLINEAR, ILL_POSED, NO_MORE, NOT_FINITE, UNVERIFIABLE, Poses
+from ._p3p_common import COLLINEAR, EPS, ILL_POSED, NO_MORE, NOT_FINITE, ROUNDING_FACTOR, UNVERIFIABLE, Poses
 from ._p3p_distances import _newton_increments
 from ._p3p_lambda_twist import _cubic_coefficients, _line_quadratic, _pencil_member, _shifted_adjugate
 
-EPS = float(np.finfo(float).eps)
-ROUNDING_FACTOR = 20  # as in _p3p_poses (the bound of the rounding of R X_i + t)
 SQRT3_2 = 2 * math.sqrt(3.0)
 NAN = math.nan
 
