@@ -185,8 +185,7 @@ def match_vertices(points):
 
     Examples
     --------
-    >>> from symnum.vision.parallelepiped import calibrate_box
-    >>> from symnum.vision.parallelepiped import random_box
+    >>> from symnum.vision.parallelepiped import calibrate_box, random_box
     >>> K = square_pixel_matrix(*TRUE_INTRINSICS)
     >>> pts = project_box(K, *random_box(np.random.default_rng(3)))
     >>> shuffled = pts[[5, 2, 7, 0, 3, 6, 1, 4]]

@@ -33,8 +33,7 @@ def vanishing_points(points):
     --------
     >>> from symnum.vision.parallelepiped import project_box
     >>> from scipy.spatial.transform import Rotation
-    >>> from symnum.vision.parallelepiped import TRUE_INTRINSICS
-    >>> from symnum.vision.parallelepiped import square_pixel_matrix
+    >>> from symnum.vision.parallelepiped import TRUE_INTRINSICS, square_pixel_matrix
     >>> K = square_pixel_matrix(*TRUE_INTRINSICS)
     >>> R = Rotation.from_rotvec([0.3, 0.5, 0.2]).as_matrix()
     >>> v = vanishing_points(project_box(K, R, [0.1, 0.2, 5.0], [1.0, 2.0, 1.5]))
@@ -123,8 +122,7 @@ def intrinsics_from_vanishing(v):
     Examples
     --------
     >>> from scipy.spatial.transform import Rotation
-    >>> from symnum.vision.parallelepiped import TRUE_INTRINSICS
-    >>> from symnum.vision.parallelepiped import square_pixel_matrix
+    >>> from symnum.vision.parallelepiped import TRUE_INTRINSICS, square_pixel_matrix
     >>> K = square_pixel_matrix(*TRUE_INTRINSICS)
     >>> R = Rotation.from_rotvec([0.3, 0.5, 0.2]).as_matrix()
     >>> f, u0, v0, ok, why = intrinsics_from_vanishing((K @ R).T)  # row i: K R[:, i]
@@ -161,8 +159,7 @@ def rotation_from_vanishing(K, v):
     Examples
     --------
     >>> from scipy.spatial.transform import Rotation
-    >>> from symnum.vision.parallelepiped import TRUE_INTRINSICS
-    >>> from symnum.vision.parallelepiped import square_pixel_matrix
+    >>> from symnum.vision.parallelepiped import TRUE_INTRINSICS, square_pixel_matrix
     >>> K = square_pixel_matrix(*TRUE_INTRINSICS)
     >>> R = Rotation.from_rotvec([0.3, 0.5, 0.2]).as_matrix()
     >>> bool(np.allclose(np.abs(rotation_from_vanishing(K, -(K @ R).T)), np.abs(R)))

@@ -100,9 +100,7 @@ def refine(scene, P0, shared_intrinsics=False):
 
     Examples
     --------
-    >>> from symnum.vision.gc_calibrate import relative_error
-    >>> from symnum.vision.gc_calibrate import calibrate_linear
-    >>> from symnum.vision.gc_calibrate import mire_scene
+    >>> from symnum.vision.gc_calibrate import relative_error, calibrate_linear, mire_scene
     >>> scene = mire_scene(sigma=0.1, rng=1)
     >>> P0, _ = calibrate_linear(scene)
     >>> P, std, heights, rms = refine(scene, P0, shared_intrinsics=True)

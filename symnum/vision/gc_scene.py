@@ -217,8 +217,7 @@ def scene_from_files(files, heights):
 
     Examples
     --------
-    >>> from symnum.vision.gc_calibrate import calibrate
-    >>> from symnum.vision.gc_calibrate import relative_error
+    >>> from symnum.vision.gc_calibrate import calibrate, relative_error
     >>> import tempfile
     >>> from symnum.vision import scene_files
     >>> truth = mire_scene(sigma=0.0, rng=0)
