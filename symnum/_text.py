@@ -8,7 +8,6 @@ class's :meth:`~symnum.errors.InputError.at` with the place of the error.
 
 Examples
 --------
->>> import re
 >>> from symnum.errors import InputError
 >>> cur = TextCursor("point A 0 0\\npoint B ?", path="demo.txt", error=InputError)
 >>> words = []
