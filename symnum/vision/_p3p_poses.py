@@ -166,8 +166,8 @@ def _poses_fast(world, y, tol, R, T, res, mask, code):
     Y = S[_Y].reshape(3, 3, n)
     Y[...] = y.transpose(1, 2, 0)
     with np.errstate(all="ignore"):
-        # sums of three products written out, in one order whatever n (einsum's order changes with the
-        # strides, i.e. for n = 1, and the single-instance path of _p3p_single follows this one)
+        # sums of three products written out, in one order whatever n (einsum's order depends on the
+        # operands' strides and alignment: seen for n = 1), the order _p3p_single follows
         Y *= (1 / np.sqrt(_dot(Y.transpose(1, 0, 2), Y.transpose(1, 0, 2))))[:, None]
         d = S[_D].reshape(2, 3, n)
         d12, d13 = np.subtract(X[0], X[1], out=d[0]), np.subtract(X[0], X[2], out=d[1])

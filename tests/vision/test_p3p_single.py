@@ -145,3 +145,16 @@ def test_single_recovers_the_true_pose():
         found += bool((mask & (err < 1e-6)).any())
         assert p3p.pose_residuals(Rs[mask], ts[mask], world[k], y[k]).max(initial=0.0) <= 1e-9
     assert found >= 299
+
+
+def test_batched_results_do_not_depend_on_the_batch_size():
+    """A batch of one gives its instance's slot of a large batch. Before the sums of three products were
+    written out, einsum's order of summation depended on its operands' strides and alignment: a batch of
+    one was seen 3.6e-11 from the large batch on a coplanar instance (not reproducible at will)."""
+    world, y = _instances(400, 0)
+    batch = p3p.poses(world, y)
+    reasons = batch.reason
+    for k in range(400, 800):  # the coplanar ones: where a last-bit change shows
+        one = p3p.poses(world[k : k + 1], y[k : k + 1])
+        single = type(one)((one.R[0], one.t[0], one.mask[0]), one.residual[0], one.code[0])
+        _assert_same(single, batch, k, reasons)
