@@ -73,7 +73,20 @@ POLYS_FULL = [
 # a run for that), or test msolve.py's own root finding (the hand-off to it is in test_solve_groebner).
 POLYS_EXACT_ONLY = ("ring", "groebner", "triangular", "msolve_roots")
 ROOT = Path(__file__).resolve().parents[1]
-POLYS_FLOAT = ("_core", "_linalg", "resultants", "quotient", "solve", "iterative", "template", "systems")
+POLYS_FLOAT = (
+    "_core",
+    "_linalg",
+    "resultants",
+    "quotient",
+    "errors",
+    "evaluate",
+    "routes",
+    "solutions",
+    "solve",
+    "iterative",
+    "template",
+    "systems",
+)
 GROUPS = {
     "digital": {
         "mutate": ["symnum/digital/*.py"],

@@ -110,7 +110,7 @@ SYMPY_WORKER = r"""
 import json, sys, time
 import mpmath, numpy as np, sympy as sp
 from symnum.polys import systems
-from symnum.polys.solve import PolyEval
+from symnum.polys.evaluate import PolyEval
 from symnum.polys import _core
 
 name, n, coeffs = sys.argv[1], int(sys.argv[2]), json.loads(sys.argv[3])
@@ -274,7 +274,7 @@ FAMILY_WORKER = (
     + r"""
 import json, resource, sys, time, numpy as np
 from symnum import polys
-from symnum.polys.solve import PolyEval
+from symnum.polys.evaluate import PolyEval
 from symnum.polys import _core
 
 name, n, method, repeat = sys.argv[1:5]

@@ -47,7 +47,7 @@ def test_every_public_error_is_a_symnum_error(qualname):
         ("symnum.vision.scene_files.SceneFileError", ValueError),
         ("symnum.vision.scene_model.SceneModelError", ValueError),
         ("symnum.reproduce.expected.ExpectedFileError", ValueError),
-        ("symnum.polys.solve.InputError", ValueError),
+        ("symnum.polys.errors.InputError", ValueError),
     ],
 )
 def test_bad_input_is_an_input_error_and_still_what_it_was(qualname, builtin):

@@ -24,16 +24,28 @@ Examples
 """
 
 from . import certify, gbsolve, groebner, modular, systems
+from .errors import (
+    IllPosedError,
+    InconsistentSystemError,
+    InputError,
+    PositiveDimensionalError,
+    SolverBudgetError,
+    SolverError,
+)
+from .evaluate import newton_polish
 from .gbsolve import groebner_quotient, hilbert_dimension, modular_dimension
 from .groebner import eliminate, ideal_member, is_groebner, normal_form, saturation
 from .iterative import IterationResult, inverse_power, power_iteration
 from .quotient import (
     OverdeterminedQuotient,
+    Quotient,
     SingularBlockError,
     multiples_matrix,
     multiplication_matrix,
     normal_set,
+    nullspace_quotient,
     overdetermined_multiplication_matrix,
+    schur_quotient,
 )
 from .resultants import (
     MacaulayMatrix,
@@ -46,23 +58,9 @@ from .resultants import (
     sylvester,
     top_form_matrix,
 )
-from .solve import (
-    IllPosedError,
-    InconsistentSystemError,
-    InputError,
-    PositiveDimensionalError,
-    Quotient,
-    Solutions,
-    SolverBudgetError,
-    SolverError,
-    eigen_roots,
-    groebner_roots,
-    newton_polish,
-    nullspace_quotient,
-    quotient,
-    schur_quotient,
-    solve_system,
-)
+from .routes import eigen_roots, groebner_roots, quotient
+from .solutions import Solutions
+from .solve import solve_system
 from .template import SolverTemplate, compile_solver
 
 __all__ = [

@@ -191,7 +191,7 @@ def krawczyk(t, roots, real=False):
     n = roots.shape[1]
     system = BallSystem(t, n)
     centres = roots.real.astype(complex) if real else roots
-    from .solve import PolyEval  # the batched float Jacobian: Y ≈ J(x̃)⁻¹ needs no rigour
+    from .evaluate import PolyEval  # the batched float Jacobian: Y ≈ J(x̃)⁻¹ needs no rigour
 
     ys = [_inverse(j) for j in PolyEval(t, n).jacobian(centres)] if len(t) == n else [None] * len(roots)
     with _precision(PREC):

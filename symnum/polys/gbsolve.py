@@ -10,7 +10,7 @@ here they come from a reduced Gröbner basis G of I (grevlex) on the exact engin
   then the normal set B (monomials no leading monomial divides) is a basis of A, |B| = number of roots
   counted with multiplicity;
 * column j of M_{x_i} holds the coordinates of the normal form NF_G(x_i b_j) in B, exactly over ℚ, then in
-  floats: a :class:`~symnum.polys.solve.Quotient` with ``method="groebner"``, solved by the eigenvectors of
+  floats: a :class:`~symnum.polys.quotient.Quotient` with ``method="groebner"``, solved by the eigenvectors of
   M_fᵀ as for the other routes;
 * multiplicities are exact too: the characteristic polynomial χ_t of M_t for a random integer form
   t = Σ c_i x_i is computed modulo a prime; when it is squarefree every root is simple (and t separates
@@ -66,7 +66,7 @@ class Budget:
 
     def check(self):
         if self.expired:
-            from .solve import SolverBudgetError
+            from .errors import SolverBudgetError
 
             raise SolverBudgetError(f"the Gröbner basis did not finish within the budget of {self.seconds} s")
 
@@ -263,7 +263,7 @@ def modular_verdict(polys, gens, exc, primes=3):
     the unit ideal → InconsistentSystemError, both saying they are modular and giving the probability
     bound; zero-dimensional → the SolverBudgetError `exc`, with the modular degree added.
     """
-    from .solve import InconsistentSystemError, PositiveDimensionalError, SolverBudgetError
+    from .errors import InconsistentSystemError, PositiveDimensionalError, SolverBudgetError
 
     t = _core.terms(polys, gens)
     try:
@@ -439,7 +439,7 @@ def decide(t, n, budget=None, what="the system", names=None):
     probable, as the message says. Raises InconsistentSystemError, PositiveDimensionalError (naming the
     dimension), SolverBudgetError when the budget ran out. Returns ``(ring, basis, leads, how)``.
     """
-    from .solve import InconsistentSystemError, PositiveDimensionalError
+    from .errors import InconsistentSystemError, PositiveDimensionalError
 
     ring, basis, how = exact_basis_how(t, n, budget)
     leads = leading_monomials(basis)
@@ -541,7 +541,7 @@ def _float_matrix(cols):
 
 
 def groebner_quotient(t, gens, budget=None):
-    """The :class:`~symnum.polys.solve.Quotient` of a zero-dimensional system by the Gröbner route.
+    """The :class:`~symnum.polys.quotient.Quotient` of a zero-dimensional system by the Gröbner route.
 
     Raises
     ------
@@ -559,7 +559,7 @@ def groebner_quotient(t, gens, budget=None):
     >>> q.dimension, q.basis
     (4, [(0, 0), (0, 1), (1, 0), (1, 1)])
     """
-    from .solve import Quotient
+    from .quotient import Quotient
 
     gens = _core.as_gens(gens)
     t = _core.terms(t, gens)

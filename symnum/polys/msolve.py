@@ -176,7 +176,7 @@ def run(t, n, threads=1, timeout=None):
         try:
             proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, check=False)
         except subprocess.TimeoutExpired:
-            from .solve import SolverBudgetError
+            from .errors import SolverBudgetError
 
             raise SolverBudgetError(f"msolve did not finish within {timeout} s") from None
         if proc.returncode != 0 or not dst.exists():
@@ -193,7 +193,7 @@ def _poly(entry):
 
 def parametrization(out, n):
     """``(degree D, w, w', [(v_i, c_i)] for x_0..x_{n−1})`` from parsed output; raises the exact errors."""
-    from .solve import InconsistentSystemError, PositiveDimensionalError
+    from .errors import InconsistentSystemError, PositiveDimensionalError
 
     if out == [-1]:
         raise InconsistentSystemError("msolve: the system has no complex root (its Gröbner basis is {1})")
@@ -435,13 +435,13 @@ def _evaluate(taus, dw, per):
 
 
 def solve(t, gens, polish=True, tol=1e-10, threads=1, timeout=None):
-    """:class:`~symnum.polys.solve.Solutions` by msolve (``solve_system(..., method="msolve")``).
+    """:class:`~symnum.polys.solutions.Solutions` by msolve (``solve_system(..., method="msolve")``).
 
     ``dimension`` is the number of distinct roots (msolve parametrizes the radical); the degree of the
     ideal (with multiplicities) is ``info["msolve"]["degree"]``, and when they differ the multiple roots
     are among the uncertified ones (singular Jacobian).
     """
-    from .solve import _finish
+    from .solutions import _finish
 
     gens = _core.as_gens(gens)
     t = _core.terms(t, gens)
@@ -449,7 +449,7 @@ def solve(t, gens, polish=True, tol=1e-10, threads=1, timeout=None):
     try:
         out = run(t, n, threads=threads, timeout=timeout)
     except NotExact as exc:
-        from .solve import SolverError
+        from .errors import SolverError
 
         raise SolverError(f"method='msolve' needs real rational (or float) coefficients: {exc}") from None
     bezout = math.prod(_core.degree(p) for p in t) if len(t) == n else 0

@@ -1,5 +1,5 @@
-"""Benchmark polynomial systems: katsura, cyclic, eco, noon, reimer, P3P (Bondyfalat 2000, (2.1)) and look-alikes of
-the Table 1.1 families (s44 … s22445, sq4 … sq6) and the `sing` example (§1.3.3).
+"""Benchmark polynomial systems: katsura, cyclic, eco, noon, reimer, P3P (Bondyfalat 2000, (2.1)) and
+look-alikes of the Table 1.1 families (s44 … s22445, sq4 … sq6) and the `sing` example (§1.3.3).
 
 Each function returns ``(polys, gens)``: sympy expressions and their variables.
 """

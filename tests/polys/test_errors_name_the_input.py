@@ -15,7 +15,7 @@ from symnum.polys import _core
 # symnum.polys re-exports the function multiplication_matrix under the module's name
 quotient = importlib.import_module("symnum.polys.quotient")
 iterative = importlib.import_module("symnum.polys.iterative")
-solve_module = importlib.import_module("symnum.polys.solve")
+solve_module = importlib.import_module("symnum.polys.quotient")
 
 X, Y, A = sp.symbols("x y a")
 

@@ -7,7 +7,8 @@ from sympy.polys.matrices import DomainMatrix
 
 from symnum import polys
 from symnum.polys import _core, modular, systems
-from symnum.polys.solve import _eliminate_linear, _exact_profile, _svd_profile, koszul_columns
+from symnum.polys.quotient import _exact_profile, _svd_profile, koszul_columns
+from symnum.polys.routes import _eliminate_linear
 
 
 def _rank_qq(a):

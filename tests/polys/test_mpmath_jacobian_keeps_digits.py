@@ -7,7 +7,7 @@ import numpy as np
 import sympy as sp
 
 from symnum.polys import _core
-from symnum.polys.solve import PolyEval
+from symnum.polys.evaluate import PolyEval
 
 X, Y = sp.symbols("x y")
 SYSTEM = [X**3 - 2 * X * Y + sp.Rational(1, 3), Y**2 + X * Y - 5]

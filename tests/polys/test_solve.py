@@ -5,8 +5,9 @@ import pytest
 import sympy as sp
 
 from symnum import polys
-from symnum.polys import systems
-from symnum.polys.solve import PolyEval, _back_substitute, _core, _eliminate_linear
+from symnum.polys import _core, systems
+from symnum.polys.evaluate import PolyEval
+from symnum.polys.routes import _back_substitute, _eliminate_linear
 
 SEEDS_DEFAULT, SEEDS_ALL = 20, 100
 REFERENCE = [

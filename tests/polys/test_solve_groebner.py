@@ -5,8 +5,8 @@ import pytest
 import sympy as sp
 
 from symnum import polys
-from symnum.polys import certify, gbsolve, msolve, systems
-from symnum.polys.solve import PolyEval, _core
+from symnum.polys import _core, certify, gbsolve, msolve, systems
+from symnum.polys.evaluate import PolyEval
 
 X, Y, Z = sp.symbols("x y z")
 

@@ -165,7 +165,7 @@ def test_roots_of_size_1e5_are_certified():
 
 def test_balancing_keeps_simple_roots_next_to_a_triple_root_at_scale_1e6():
     """Found: with roots of size 1e6 next to a triple root (coefficients down to 1e-30) the null-space
-    route lost a simple root; :func:`symnum.polys.solve.balance` scales unknowns and equations by powers
+    route lost a simple root; :func:`symnum.polys.routes.balance` scales unknowns and equations by powers
     of 2 first."""
     f, true = _scaled_system(6, [3, 1, 1])
     sol = solve_system(f, [X, Y], rng=0)
