@@ -90,7 +90,9 @@ class Kernel:
         complex_in = self.is_complex or any(a.dtype.kind == "c" for a in arrays)
         dtype = np.dtype(np.complex128 if complex_in else np.float64)
         arrays = [a if a.dtype == dtype else a.astype(dtype) for a in arrays]
-        return self._run_numpy(arrays, self._batch_shape(arrays), dtype)
+        batch = self._batch_shape(arrays)
+        # A 0-d argument as a numpy scalar: the same arithmetic, at a tenth of a 0-d array's cost per op.
+        return self._run_numpy([a[()] if a.ndim == 0 else a for a in arrays], batch, dtype)
 
     def _run_numpy(self, arrays, batch, dtype):
         """The generated code on `arrays` of one `dtype` whose shapes broadcast to `batch`."""
