@@ -7,6 +7,7 @@ import scipy.sparse as sps
 import scipy.sparse.linalg  # noqa: F401  (sps.linalg)
 
 from . import _core
+from .newton import newton
 
 
 class PolyEval:
@@ -115,7 +116,8 @@ def _stacked_eval(x, exps, coef):
 
 
 def newton_polish(evaluator, roots, iterations=8, dps=None):
-    """Newton's method on the (square or over-determined, least-squares) system, batched over the roots.
+    """Newton's method on the (square or over-determined, least-squares) system, batched over the roots
+    (:func:`symnum.polys.newton.newton`).
 
     A step is kept only if it lowers the residual, so a root cannot jump to a neighbour's basin.
     With `dps`, the iterations run in mpmath at that many digits (roots returned as an object array).
@@ -126,32 +128,22 @@ def newton_polish(evaluator, roots, iterations=8, dps=None):
     """
     if dps is not None:
         return _newton_mpmath(evaluator, roots, iterations, dps)
-    x = np.array(roots, dtype=complex)
-    step = np.full(len(x), np.inf)
-    res = np.linalg.norm(evaluator.values(x), axis=1)
-    for _ in range(iterations):
-        jac, val = evaluator.jacobian(x), evaluator.values(x)
-        try:
-            dx = (
-                np.linalg.lstsq(jac[0], val[0], rcond=None)[0][None]
-                if len(x) == 1
-                else _batched_lstsq(jac, val)
-            )
-        except np.linalg.LinAlgError:
-            break
-        trial = x - dx
-        new_res = np.linalg.norm(evaluator.values(trial), axis=1)
-        ok = np.isfinite(new_res) & (new_res <= res)
-        x[ok], res[ok] = trial[ok], new_res[ok]
-        size = np.linalg.norm(dx, axis=1)
-        # a rejected step still measures convergence: at a root already accurate to rounding every step
-        # of size ~ε raises the residual a little, and the root is converged, not "step = inf" (found by
-        # tests/property/test_solve_system.py: exact roots of linear-then-quadratic systems were not
-        # certified)
-        step = np.where(ok, size, np.fmin(step, size))
-        if np.all(~ok | (step <= 1e-15 * (1 + np.linalg.norm(x, axis=1)))):
-            break
-    return x, step
+
+    def evaluate(x):
+        val = evaluator.values(x)
+        return np.linalg.norm(val, axis=1), val
+
+    def step(x, val):
+        jac = evaluator.jacobian(x)
+        if len(x) == 1:
+            return np.linalg.lstsq(jac[0], val[0], rcond=None)[0][None]
+        return _batched_lstsq(jac, val)
+
+    # a rejected step still measures convergence: at a root already accurate to rounding every step of
+    # size ~ε raises the residual a little, and the root is converged, not "step = inf" (found by
+    # tests/property/test_solve_system.py: exact roots of linear-then-quadratic systems were not certified)
+    x, _, size, _ = newton(np.array(roots, dtype=complex), step, evaluate, iterations, xtol=1e-15)
+    return x, size
 
 
 def _batched_lstsq(jac, val):
