@@ -1,8 +1,8 @@
-"""The errors of the solvers in :mod:`symnum.polys` (one module, as SymPy's ``polyerrors``): each one a
-:class:`symnum.errors.SymnumError`, the bad-input one a :class:`symnum.errors.InputError`."""
+"""The errors of :mod:`symnum.polys` in one module (as SymPy's ``polyerrors``): the exact engine's (a ring
+or a conversion refused, an inexact division) and the solvers'; each one a :class:`symnum.errors.SymnumError`,
+the bad-input one a :class:`symnum.errors.InputError`."""
 
 import numpy as np
-import scipy.sparse.linalg  # noqa: F401  (sps.linalg)
 
 from symnum import errors
 from symnum.errors import SymnumError
@@ -36,3 +36,22 @@ class InputError(errors.InputError, SolverError):
 
 class SingularBlockError(SymnumError, np.linalg.LinAlgError):
     """D (or Δ) is singular: roots at infinity, a non-generic system, or a positive-dimensional one."""
+
+
+class RingError(SymnumError, TypeError):
+    """Elements of two different rings combined, or a value a ring cannot hold."""
+
+
+class UnknownVariableError(SymnumError, KeyError):
+    """A symbol that is not a variable (nor a parameter) of the ring."""
+
+    def __str__(self):
+        return str(self.args[0])
+
+
+class ExactDivisionError(SymnumError, ArithmeticError):
+    """A division that is not exact in the ring."""
+
+
+class NotPolynomialError(SymnumError, ValueError):
+    """An expression that is not a polynomial (a float, a root, a function, a negative power …)."""

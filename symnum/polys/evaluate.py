@@ -4,7 +4,6 @@ condition numbers, batched in float64 (complex128) or root by root in mpmath at 
 import mpmath
 import numpy as np
 import scipy.sparse as sps
-import scipy.sparse.linalg  # noqa: F401  (sps.linalg)
 
 from . import _core
 from .newton import newton

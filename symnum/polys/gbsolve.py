@@ -298,7 +298,8 @@ def exact_basis_how(t, n, budget=None):
     ideal contains the system's); this package's loop uncapped. ``how`` is ``"exact"``, or for the lift
     the statement of what is proven and what is probable.
     """
-    from .groebner import FLINT_LIMITS, _arith, _flint_buchberger, _reduced
+    from .groebner import FLINT_LIMITS, _flint_buchberger, _reduced
+    from .groebner_arith import _arith
 
     ring, polys = exact_ring(t, n)
     try:

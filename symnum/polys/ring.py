@@ -45,7 +45,19 @@ from numbers import Integral, Rational
 import flint
 import sympy
 
-from symnum.errors import SymnumError
+# the errors, the raw FLINT helpers and the SymPy conversions were defined here: importable from here still
+from .convert import _Converter, _format, _mono, _sympy_number  # noqa: F401
+from .errors import ExactDivisionError, NotPolynomialError, RingError, UnknownVariableError  # noqa: F401
+from .flint_raw import (  # noqa: F401
+    _drop_units,
+    _normal_fraction,
+    coefficient_raw,
+    content_in_params,
+    exquo_raw,
+    prem_raw,
+    split_by_degree,
+    x_coefficients_raw,
+)
 
 #: monomial orders by their FLINT names, with SymPy's aliases
 ORDERS = {
@@ -56,25 +68,6 @@ ORDERS = {
     "grevlex": "degrevlex",
 }
 _NMOD_LIMIT = 2**63
-
-
-class RingError(SymnumError, TypeError):
-    """Elements of two different rings combined, or a value a ring cannot hold."""
-
-
-class UnknownVariableError(SymnumError, KeyError):
-    """A symbol that is not a variable (nor a parameter) of the ring."""
-
-    def __str__(self):
-        return str(self.args[0])
-
-
-class ExactDivisionError(SymnumError, ArithmeticError):
-    """A division that is not exact in the ring."""
-
-
-class NotPolynomialError(SymnumError, ValueError):
-    """An expression that is not a polynomial (a float, a root, a function, a negative power …)."""
 
 
 def _parse_domain(domain):
@@ -315,52 +308,6 @@ class PolyRing:
         return [convert.convert(e) if isinstance(e, sympy.Basic) else self(e) for e in exprs]
 
 
-class _Converter:
-    """SymPy tree → ring element, sharing converted sub-trees (CSE-like memo)."""
-
-    def __init__(self, ring):
-        self.ring = ring
-        self.memo = {}
-        self.gens = dict(zip(ring.symbols, ring.gens, strict=True))
-        self.gens.update(zip(ring.param_symbols, ring.params, strict=True))
-
-    def convert(self, e):
-        hit = self.memo.get(e)
-        if hit is None:
-            hit = self.memo[e] = self._convert(e)
-        return hit
-
-    def _convert(self, e):
-        R = self.ring
-        if e.is_Symbol:
-            if e in self.gens:
-                return self.gens[e]
-            raise UnknownVariableError(
-                f"{e} is not a variable of {R!r}"
-                + (f" nor a parameter ({', '.join(R.param_names)})" if R.param_names else "")
-            )
-        if e.is_Rational:
-            return R.constant(e)
-        if e.is_Add:
-            out = R.zero
-            for a in e.args:
-                out = out + self.convert(a)
-            return out
-        if e.is_Mul:
-            out = R.one
-            for a in e.args:
-                out = out * self.convert(a)
-            return out
-        if e.is_Pow and e.exp.is_Integer:
-            base = self.convert(e.base)
-            if e.exp >= 0:
-                return base ** int(e.exp)
-            return R.one / base ** int(-e.exp)  # allowed only for units: constants or in QQ(u)
-        if e.is_Float:
-            raise NotPolynomialError(f"float {e} in an exact ring: give it as a Rational")
-        raise NotPolynomialError(f"{e} is not a polynomial over {R.domain}")
-
-
 class PolyElement:
     """One polynomial of a :class:`PolyRing` (immutable; FLINT does the arithmetic).
 
@@ -444,11 +391,7 @@ class PolyElement:
 
     def coefficients(self):
         """For a ring with parameters: ``{x-exponent: numerator coefficient in ℤ[u] (raw)}``."""
-        n = self.ring.nvars
-        groups = {}
-        for m, c in self.raw.terms():
-            groups.setdefault(m[:n], {})[(0,) * n + m[n:]] = c
-        return {m: self.ring.ctx.from_dict(t) for m, t in groups.items()}
+        return x_coefficients_raw(self.raw, self.ring.nvars)
 
     def __str__(self):
         names = self.ring.names + self.ring.param_names
@@ -713,134 +656,6 @@ class PolyElement:
         return PolyElement(R, self.raw.compose(*gens), self.den)
 
 
-# ---------------------------------------------------------------------------------------------------
-# raw FLINT helpers: the loops of the algorithms call these on FLINT polynomials directly
-
-
-def coefficient_raw(f, i, k):
-    """Coefficient of ``x_i^k`` in the FLINT polynomial `f` (the other variables kept).
-
-    Two C passes, no loop over terms: the quotient by the monomial ``x_i^k`` (FLINT's division moves
-    every term divisible by it), then ``x_i = 0``.
-    """
-    if f.is_zero():
-        return f
-    if f.degrees()[i] < k:
-        return f.context().from_dict({})
-    q = divmod(f, f.context().gen(i) ** k)[0] if k else f
-    return q.subs({i: 0}) if q.degrees()[i] > 0 else q
-
-
-def split_by_degree(f, i):
-    """``{k: coefficient of x_i^k}`` (the non-zero ones) of a FLINT polynomial.
-
-    ``c_0 = f(x_i = 0)``, then ``(f − c_0)/x_i`` exactly, once per degree: C passes, no loop over terms.
-    """
-    parts = {}
-    if f.is_zero():
-        return parts
-    x, d = f.context().gen(i), f.degrees()[i]
-    for k in range(d):
-        c = f.subs({i: 0})
-        if not c.is_zero():
-            parts[k] = c
-            f = f - c
-        f = f / x
-    parts[d] = f
-    return parts
-
-
-def prem_raw(f, g, i):
-    """Pseudo-remainder of FLINT polynomials in variable `i` (SymPy's ``prem`` convention)."""
-    if g.is_zero():
-        raise ZeroDivisionError("pseudo-remainder by the zero polynomial")
-    m = g.degrees()[i]
-    if m == 0:  # a polynomial free of the variable divides lc^(deg f + 1)·f
-        return f.context().from_dict({})
-    df = f.degrees()[i] if not f.is_zero() else -1
-    if df < m:
-        return f
-    ctx = f.context()
-    x = ctx.gens()[i]
-    lc = coefficient_raw(g, i, m)
-    steps = df - m + 1
-    if m == 1:  # f(n/d)·d^deg f by Horner, d x − n = g: the common case of constructive statements
-        n = -coefficient_raw(g, i, 0)
-        parts = split_by_degree(f, i)
-        acc = parts[df]
-        for k in range(df - 1, -1, -1):
-            acc = acc * n
-            if k in parts:
-                acc = acc + parts[k] * lc ** (df - k)
-        return acc
-    r = f
-    while not r.is_zero():
-        k = r.degrees()[i]
-        if k < m:
-            break
-        r = r * lc - coefficient_raw(r, i, k) * x ** (k - m) * g
-        steps -= 1
-    return r * lc**steps if steps else r
-
-
-def exquo_raw(f, g):
-    q, r = divmod(f, g)
-    if not r.is_zero():
-        raise ExactDivisionError(f"{g} does not divide {f}")
-    return q
-
-
-def content_in_params(ring, f):
-    """gcd in ℤ[u] of the coefficients of the x-monomials of `f` (sign of the leading one).
-
-    One FLINT gcd: a common divisor of `f` and of its leading x-coefficient ``c`` (free of x) divides
-    every x-coefficient, so the content is ``gcd(f, c)``.
-    """
-    if f.is_zero():
-        return f
-    ctx, n = f.context(), ring.nvars
-    if ring.order == "lex":
-        lead = divmod(f, ctx.term(exp_vec=f.monomial(0)[:n] + (0,) * (ctx.nvars() - n)))[0]
-    else:  # the x-leading monomial is not the first term: the coefficients, shortest first
-        lead = min(PolyElement(ring, f).coefficients().values(), key=len)
-    if lead.is_constant():
-        g = ctx.constant(math.gcd(int(lead.leading_coefficient()), int(f.content())))
-    else:
-        g = f.gcd(lead)
-    if lead.leading_coefficient() * g.leading_coefficient() < 0:
-        g = -g
-    return g
-
-
-def _drop_units(ring, g):
-    """The primitive part over ℚ(u) of a numerator: its factors free of the variables removed."""
-    if g.is_zero():
-        return g
-    c = content_in_params(ring, g)
-    return exquo_raw(g, c)
-
-
-def _normal_fraction(num, den):
-    """Cancel a common factor of numerator and denominator; denominator with positive leading term."""
-    if den.is_zero():
-        raise ZeroDivisionError("zero denominator")
-    if num.is_zero():
-        return num, None
-    g = num.gcd(den)
-    if not g.is_one():
-        num, den = exquo_raw(num, g), exquo_raw(den, g)
-    c = den.content() if den.leading_coefficient() > 0 else -den.content()
-    if c != 1:
-        num_c = num.content()
-        k = math.gcd(int(num_c), int(c))
-        if k != 1 or c < 0:
-            k = k if c > 0 else -k
-            num, den = exquo_raw(num, num.context().constant(k)), exquo_raw(den, den.context().constant(k))
-    if den.is_one():
-        return num, None
-    return num, den
-
-
 def _den(e):
     return e.den if e.den is not None else e.ring.ctx.constant(1)
 
@@ -849,37 +664,6 @@ def _same(a, b):
     if a is None or b is None:
         return a is None and b is None
     return a == b
-
-
-def _sympy_number(c):
-    if isinstance(c, flint.fmpq):
-        return sympy.Rational(int(c.p), int(c.q))
-    return sympy.Integer(int(c))
-
-
-def _mono(syms, m):
-    return sympy.Mul(*[s**e for s, e in zip(syms, m, strict=False) if e])
-
-
-def _format(f, names):
-    """SymPy-like text of a FLINT polynomial: ``3*x**2*y - 1/2``, terms in the ring's order."""
-    if f.is_zero():
-        return "0"
-    out = []
-    for m, c in f.terms():
-        mono = "*".join(n if e == 1 else f"{n}**{e}" for n, e in zip(names, m, strict=False) if e)
-        c = str(c)
-        neg = c.startswith("-")
-        c = c.lstrip("-")
-        if not mono:
-            text = c
-        elif c == "1":
-            text = mono
-        else:
-            text = f"{c}*{mono}"
-        out.append(("- " if neg else "+ ") + text)
-    first = out[0]
-    return (first[2:] if first.startswith("+") else "-" + first[2:]) + "".join(" " + t for t in out[1:])
 
 
 __all__ = [

@@ -26,7 +26,6 @@ from math import prod
 import mpmath
 import numpy as np
 import scipy.linalg as sla
-import scipy.sparse.linalg  # noqa: F401  (sps.linalg)
 import sympy as sp
 
 from . import _core

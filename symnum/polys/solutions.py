@@ -6,7 +6,6 @@ from dataclasses import dataclass, field
 
 import mpmath
 import numpy as np
-import scipy.sparse.linalg  # noqa: F401  (sps.linalg)
 
 from . import _core
 from .errors import IllPosedError
