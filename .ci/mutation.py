@@ -101,7 +101,9 @@ GROUPS = {
         "deselect": ROTATIONS_FULL,
     },
     "vision": {
-        "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "kruppa", "camera")],
+        # P3P is the front door p3p.py, its solver modules _p3p_*.py and the régionnement p3p_regions.py
+        "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "p3p_regions", "kruppa", "camera")]
+        + [str(p.relative_to(ROOT)) for p in sorted((ROOT / "symnum/vision").glob("_p3p_*.py"))],
         "skip": [],
         "tests": ["tests/vision", "tests/property/test_p3p.py"],
         "deselect": [P3P_MILLION],
