@@ -1,15 +1,13 @@
 """The layout of P3P after its split (issue 18, items 1 and 2): every public name where it was documented,
-the régionnement in its own module, each module under 700 lines, no import circle among them, and the
-multiplication matrix and the Newton polish taken from symnum.polys."""
+the régionnement in its own module, and the multiplication matrix and the Newton polish taken from
+symnum.polys (the line limit and import circles of the whole package: tests/test_layout.py)."""
 
-import ast
 from pathlib import Path
 
 from symnum import polys
 from symnum.vision import _p3p_distances, _p3p_macaulay, p3p, p3p_regions
 
 VISION = Path(p3p.__file__).parent
-MODULES = sorted([VISION / "p3p.py", VISION / "p3p_regions.py", *VISION.glob("_p3p_*.py")])
 # the régionnement: every public function defined in its module
 REGIONS = sorted(
     name
@@ -26,31 +24,6 @@ def test_public_names_stay_in_symnum_vision_p3p():
     assert len(REGIONS) == 10 and "count_grid" in REGIONS and "h_function" in REGIONS
     assert all(getattr(p3p, name) is getattr(p3p_regions, name) for name in REGIONS)
     assert set(REGIONS) <= set(p3p.__all__)
-
-
-def test_each_module_under_700_lines():
-    sizes = {path.name: len(path.read_text().splitlines()) for path in MODULES}
-    assert len(sizes) == 8 and max(sizes.values()) <= 700, sizes
-
-
-def _imports(path):
-    """The P3P modules `path` imports at module level (relative imports within symnum.vision)."""
-    names = set()
-    for node in ast.parse(path.read_text()).body:
-        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module:
-            names.add(node.module)
-    return {name for name in names if "p3p" in name}
-
-
-def test_no_import_circle():
-    graph = {path.stem: _imports(path) for path in MODULES}
-    assert graph["_p3p_common"] == set()  # the bottom layer
-
-    def reaches(start, target, seen=()):
-        return any(n == target or (n not in seen and reaches(n, target, (*seen, n))) for n in graph[start])
-
-    assert [name for name in graph if reaches(name, name)] == []
-    assert "p3p" not in set().union(*graph.values())  # nothing below the front door imports it
 
 
 def test_macaulay_and_newton_come_from_polys():
