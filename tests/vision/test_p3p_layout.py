@@ -7,7 +7,6 @@ from pathlib import Path
 from symnum import polys
 from symnum.vision import _p3p_distances, _p3p_macaulay, p3p, p3p_regions
 
-VISION = Path(p3p.__file__).parent
 # the régionnement: every public function defined in its module
 REGIONS = sorted(
     name
