@@ -7,20 +7,28 @@ import sympy
 from .errors import NotPolynomialError, UnknownVariableError
 
 
-class _Converter:
-    """SymPy tree → ring element, sharing converted sub-trees (CSE-like memo)."""
+class MemoConverter:
+    """SymPy tree → element, each distinct sub-tree converted once (a CSE-like memo); subclasses say how
+    one node converts (``_convert``, which calls :meth:`convert` on the children)."""
 
-    def __init__(self, ring):
-        self.ring = ring
+    def __init__(self):
         self.memo = {}
-        self.gens = dict(zip(ring.symbols, ring.gens, strict=True))
-        self.gens.update(zip(ring.param_symbols, ring.params, strict=True))
 
     def convert(self, e):
         hit = self.memo.get(e)
         if hit is None:
             hit = self.memo[e] = self._convert(e)
         return hit
+
+
+class _Converter(MemoConverter):
+    """SymPy tree → element of a :class:`~symnum.polys.ring.PolyRing`."""
+
+    def __init__(self, ring):
+        super().__init__()
+        self.ring = ring
+        self.gens = dict(zip(ring.symbols, ring.gens, strict=True))
+        self.gens.update(zip(ring.param_symbols, ring.params, strict=True))
 
     def _convert(self, e):
         R = self.ring

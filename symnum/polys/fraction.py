@@ -23,6 +23,7 @@ from numbers import Integral
 
 import sympy
 
+from .convert import MemoConverter
 from .ring import NotPolynomialError, PolyElement, PolyRing, RingError, UnknownVariableError
 
 
@@ -84,16 +85,13 @@ class FracField:
         return _Converter(self).convert(expr)
 
 
-class _Converter:
-    def __init__(self, field):
-        self.field, self.memo = field, {}
-        self.gens = dict(zip(field.ring.symbols, field.gens, strict=True))
+class _Converter(MemoConverter):
+    """SymPy tree → element of a :class:`FracField`."""
 
-    def convert(self, e):
-        hit = self.memo.get(e)
-        if hit is None:
-            hit = self.memo[e] = self._convert(e)
-        return hit
+    def __init__(self, field):
+        super().__init__()
+        self.field = field
+        self.gens = dict(zip(field.ring.symbols, field.gens, strict=True))
 
     def _convert(self, e):
         K = self.field
