@@ -55,8 +55,8 @@ def compute(ctx):
     problems, defs = load("ag:jgex")
     chosen = problems[::QUICK_STEP] if ctx.quick else problems
     methods = QUICK_METHODS if ctx.quick else METHODS
-    prepared = prepare_all(chosen, defs, seed=ctx.seed)
-    every = prepared if not ctx.quick else prepare_all(problems, defs, seed=ctx.seed, branches=False)
+    prepared = prepare_all(chosen, defs, rng=ctx.seed)
+    every = prepared if not ctx.quick else prepare_all(problems, defs, rng=ctx.seed, branches=False)
     # Full mode: ~30 CPU minutes, one task per problem and method, so a pool of one worker per core
     # (run_ag gives the same report whatever the executor); a Dask scheduler takes precedence.
     workers = None if ctx.scheduler or ctx.quick else (os.cpu_count() or 1)

@@ -39,6 +39,8 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from symnum._compat import python_random, renamed_keywords
+
 from . import _core
 from .groebner import groebner
 from .ring import PolyRing
@@ -210,8 +212,12 @@ def random_prime(rng):
             return p
 
 
-def modular_dimension(t, n, primes=2, seed=None, budget=None):
+@renamed_keywords(seed="rng")
+def modular_dimension(t, n, primes=2, rng=None, budget=None):
     """Hilbert dimension and degree of the ideal from Gröbner bases over `primes` random 𝔽ₚ.
+
+    The primes are drawn from `rng` (a seed, a numpy Generator or None; an integer seeds Python's
+    :class:`random.Random`; ``seed=`` is its deprecated alias).
 
     Returns
     -------
@@ -227,7 +233,7 @@ def modular_dimension(t, n, primes=2, seed=None, budget=None):
     >>> info["dimension"], info["degree"], info["agree"]
     (0, 3, True)
     """
-    rng = random.Random(seed)
+    rng = python_random(rng)
     seen = []
     for _ in range(primes):
         p = random_prime(rng)
@@ -330,7 +336,8 @@ def _ratrec(a, m):
     return Fraction(r1, s1)
 
 
-def modular_lift(ring, polys, t, n, budget=None, max_primes=16, seed=0):
+@renamed_keywords(seed="rng")
+def modular_lift(ring, polys, t, n, budget=None, max_primes=16, rng=0):
     """The reduced basis over ℚ lifted from reduced bases over random 𝔽ₚ, or None.
 
     Coefficients are combined by Chinese remaindering over the primes whose bases have the leading
@@ -340,11 +347,12 @@ def modular_lift(ring, polys, t, n, budget=None, max_primes=16, seed=0):
     positive dimension of K is proven for J; K = J unless every prime used was unlucky (cyclic-6: a
     basis with 37-bit coefficients, while the loop over ℚ takes 36 s through far larger ones).
 
-    Returns ``(basis, how)`` or None when the lift did not stabilise or failed its checks.
+    Returns ``(basis, how)`` or None when the lift did not stabilise or failed its checks. The primes are
+    drawn from `rng` (as in :func:`modular_dimension`; ``seed=`` is its deprecated alias).
     """
     from .groebner import is_groebner, normal_form
 
-    rng = random.Random(seed)
+    rng = python_random(rng)
     groups = {}  # leading monomials → [modulus, {element: {monomial: residue}}, previous reconstruction]
     for _ in range(max_primes):
         if budget is not None:

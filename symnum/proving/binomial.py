@@ -26,12 +26,13 @@ Examples
 """
 
 import itertools
-import random
 from dataclasses import dataclass
 from math import lcm
 
 import flint
 import sympy
+
+from symnum._compat import python_random, renamed_keywords
 
 from .errors import NotSupported
 from .proof import Deadline, Proof
@@ -196,9 +197,11 @@ def _facts(st):
     return names, col, mid
 
 
-def random_instance(st, seed=7):
+@renamed_keywords(seed="rng")
+def random_instance(st, rng=7):
     """Exact coordinates (``flint.fmpq``) of the points of an incidence construction at random rational
-    free points and line parameters.
+    free points and line parameters, drawn from ``rng`` (a seed or a numpy Generator; ``seed=`` is its
+    deprecated alias; an integer seeds Python's :class:`random.Random`).
 
     Examples
     --------
@@ -208,7 +211,7 @@ def random_instance(st, seed=7):
     >>> p["M"] == tuple((a + b) / 2 for a, b in zip(p["A"], p["B"]))
     True
     """
-    rnd = random.Random(seed)
+    rnd = python_random(rng)
 
     def number():
         return flint.fmpq(rnd.randint(-(10**6), 10**6), rnd.randint(1, 1000))

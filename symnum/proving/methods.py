@@ -26,6 +26,7 @@ import numpy as np
 import sympy
 
 from symnum import kernels
+from symnum._compat import renamed_keywords
 from symnum.polys import triangular
 from symnum.polys.ring import PolyRing
 from symnum.polys.triangular import TriangularSet, coefficients_raw
@@ -359,7 +360,8 @@ def instance_kernels(m):
     return construct, check
 
 
-def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
+@renamed_keywords(seed="rng")
+def holds_on_some_branch(m, n=3, rng=1, tol=1e-7, max_branches=1024):
     """A choice of roots of the quadratic elements for which the conclusions vanish, or None.
 
     Every chain element is solved numerically in construction order at `n` random complex instances of
@@ -367,6 +369,7 @@ def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
     "holds" at an instance when every conclusion is below ``tol`` times the size of its terms there.
     Returns a branch that holds at the first instance as ``{variable: "+" or "-"}`` (the sign of the
     square root) when every instance has one, or None (then no component carries the conclusion).
+    ``rng`` (a seed or a numpy Generator; ``seed=`` is its deprecated alias) draws the instances.
 
     Examples
     --------
@@ -386,7 +389,7 @@ def holds_on_some_branch(m, n=3, seed=1, tol=1e-7, max_branches=1024):
     quad = [e.var for e in m.chain if e.degree == 2]
     if 2 ** len(quad) > max_branches:
         return None
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(rng)
     branches = np.array([[(b >> i) & 1 for i in range(len(quad))] for b in range(2 ** len(quad))])
     rows = np.repeat(branches.reshape(len(branches), -1), n, axis=0)
     size = len(rows)
@@ -478,14 +481,16 @@ def chain_values(m, params, roots=None, dps=50, near=None):
     return values
 
 
-def random_instances(m, n=NUMERIC_INSTANCES, seed=0, noise=0.0, real_only=False):
+@renamed_keywords(seed="rng")
+def random_instances(m, n=NUMERIC_INSTANCES, rng=0, noise=0.0, real_only=False):
     """Coordinates of `n` random instances (rows: params then variables) and the check values.
 
     With ``real_only=True`` an instance whose construction is not real (a line missing a circle: a
-    complex square root) gets NaN coordinates instead of the real parts of complex points.
+    complex square root) gets NaN coordinates instead of the real parts of complex points. ``rng`` (a seed
+    or a numpy Generator; ``seed=`` is its deprecated alias) draws the parameters and the noise.
     """
     construct, check = instance_kernels(m)
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(rng)
     params = rng.standard_normal((n, len(m.params)))
     with np.errstate(all="ignore"):
         xs = construct(*params.T) if construct is not None else np.zeros((n, 0))
@@ -501,18 +506,20 @@ def random_instances(m, n=NUMERIC_INSTANCES, seed=0, noise=0.0, real_only=False)
     return coords, out[:, :k], out[:, k : 2 * k], out[:, 2 * k :]
 
 
-def prove_numeric(st, deadline=None, n=NUMERIC_INSTANCES, seed=0, tol=1e-7):
+@renamed_keywords(seed="rng")
+def prove_numeric(st, deadline=None, n=NUMERIC_INSTANCES, rng=0, tol=1e-7):
     """Numeric check: the conclusion on `n` random instances through a compiled kernel.
 
     A counterexample (relative value above ``1e3·tol`` on most valid instances) gives ``disproved``;
-    otherwise ``unknown`` (numerical evidence is not a proof) with the largest relative residual.
+    otherwise ``unknown`` (numerical evidence is not a proof) with the largest relative residual. ``rng``
+    (a seed or a numpy Generator; ``seed=`` is its deprecated alias) draws the instances.
     """
     deadline = deadline or Deadline(None)
     try:
         m = coordinate_model(st)
         if m.assumptions:
             raise NotSupported("non-constructive hypotheses ('assume'): no random instances to draw")
-        coords, concl, scale, inits = random_instances(m, n, seed, real_only=True)
+        coords, concl, scale, inits = random_instances(m, n, rng, real_only=True)
     except (DegenerateConstruction, NotSupported) as exc:
         return _proof(st, "numeric", "unknown", deadline, reason=str(exc))
     with np.errstate(all="ignore"):

@@ -30,12 +30,14 @@ import numpy as np
 import sympy
 
 from symnum import kernels
+from symnum._compat import renamed_keywords
 
 from .methods import random_instances
 from .model import coordinate_model
 
 
-def conclusion_drift(statement, sigmas=(1e-8, 1e-6, 1e-4, 1e-2), n=1000, seed=0):
+@renamed_keywords(seed="rng")
+def conclusion_drift(statement, sigmas=(1e-8, 1e-6, 1e-4, 1e-2), n=1000, rng=0):
     """Relative value of the conclusions on ``n`` noisy random instances, for every noise level σ.
 
     Parameters
@@ -46,7 +48,8 @@ def conclusion_drift(statement, sigmas=(1e-8, 1e-6, 1e-4, 1e-2), n=1000, seed=0)
         Standard deviations of the Gaussian noise added to the constructed coordinates.
     n : int
         Instances per σ (one batch through the compiled construction and conclusion kernels).
-    seed : int
+    rng : int or numpy.random.Generator, default 0
+        Seed or generator of the instances, the same at every σ (``seed=`` is its deprecated alias).
 
     Returns
     -------
@@ -55,9 +58,11 @@ def conclusion_drift(statement, sigmas=(1e-8, 1e-6, 1e-4, 1e-2), n=1000, seed=0)
         largest relative conclusion value), ``slope`` (log-log slope of the median against σ).
     """
     m = coordinate_model(statement)
+    if isinstance(rng, np.random.Generator):  # one draw, so that every σ perturbs the same instances
+        rng = int(rng.integers(2**63))
     median, p95 = [], []
     for sigma in sigmas:
-        _, concl, scale, _ = random_instances(m, n, seed, noise=sigma)
+        _, concl, scale, _ = random_instances(m, n, rng, noise=sigma)
         with np.errstate(all="ignore"):
             rel = np.max(np.abs(concl) / np.maximum(scale, 1e-300), axis=1)
         rel = rel[np.isfinite(rel)]
@@ -161,12 +166,14 @@ def inconsistency(hyps, variables, X0, nonzero, eps=1e-2, degenerate=1e-6):
     return {"accepted": accepted, "residual": residual, "nonzero": after, "inconsistent": bad, "X": X}
 
 
-def segments_on_circle(n=100, k=5, step=0.02, sigma=0.0, seed=0):
+@renamed_keywords(seed="rng")
+def segments_on_circle(n=100, k=5, step=0.02, sigma=0.0, rng=0):
     """Vertices of ``k - 1`` consecutive chords of a unit circle, angular step ``step`` (Fig. 1.8 data).
 
-    Returns the batch (n, 2k) of coordinates (x_1, x_2, …) with random start angles and noise σ.
+    Returns the batch (n, 2k) of coordinates (x_1, x_2, …) with random start angles and noise σ, drawn
+    from ``rng`` (a seed or a numpy Generator; ``seed=`` is its deprecated alias).
     """
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(rng)
     t = rng.uniform(0, 2 * np.pi, (n, 1)) + step * np.arange(k)
     X = np.stack([np.cos(t), np.sin(t)], axis=-1).reshape(n, 2 * k)
     return X + sigma * rng.standard_normal(X.shape)

@@ -23,7 +23,7 @@ Examples
 ... on P1 l1; on P1 l2; on P2 l3; on P2 l4
 ... parallel l1 l3; parallel l2 l4; perpendicular l3 l4
 ... ''')
->>> result = constructive_order(d, seed=0)
+>>> result = constructive_order(d, rng=0)
 >>> result.order.index("l4") < result.order.index("l2")   # Bondyfalat 2000, Alg. 5, Example 9
 True
 """
@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy
 
+from symnum._compat import renamed_keywords
 from symnum.polys.fraction import FracField
 from symnum.polys.ring import PolyRing
 
@@ -305,14 +306,16 @@ def _ties(table, ranked):
     return [n for n in ranked if best[n] == best[ranked[0]]]
 
 
-def constructive_order(description, seed=0, approximate=None, tol=1e-9, choose=None, max_steps=10000):
+@renamed_keywords(seed="rng")
+def constructive_order(description, rng=0, approximate=None, tol=1e-9, choose=None, max_steps=10000):
     """Algorithm 5 of Bondyfalat 2000 (III §2.2.1): constructive order by minimal dof, with backtracking.
 
     Parameters
     ----------
     description : Description
-    seed : int
-        Seed of the random instances (free parameters drawn at random at every construction).
+    rng : int or numpy.random.Generator, default 0
+        Seed or generator of the random instances (free parameters drawn at random at every construction);
+        ``seed=`` is its deprecated alias.
     approximate : dict, optional
         ``name -> linear coordinates`` of an approximate model (§2.2.2: free parameters taken from it
         instead of at random; ``tol`` is then the threshold of the "determinant ≈ 0" test).
@@ -334,7 +337,7 @@ def constructive_order(description, seed=0, approximate=None, tol=1e-9, choose=N
     >>> r.order, r.free_parameters     # Bondyfalat 2000, Alg. 5
     (['P', 'H1', 'H2'], 6)
     """
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(rng)
     state = _State(description, tol)
     result = OrderResult(description, [], {}, {}, initial=state.table())
     budget = [max_steps]
@@ -375,7 +378,8 @@ def _search(state, result, rng, approximate, choose, budget):
     return False
 
 
-def build_in_order(description, order, seed=0, tol=1e-9):
+@renamed_keywords(seed="rng")
+def build_in_order(description, order, rng=0, tol=1e-9):
     """Build the objects in a forced order; return ``(built names, problem or None)``.
 
     Shows why Alg. 5 builds minimal-dof objects first (Bondyfalat 2000, III Example 9).
@@ -387,7 +391,7 @@ def build_in_order(description, order, seed=0, tol=1e-9):
     >>> build_in_order(d, ["P1", "l1", "l3", "P2", "l2"])[1]
     ('impossible', 'l4 has no position')
     """
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(rng)
     state = _State(description, tol)
     for name in order:
         kind, K = description.objects[name], state.kernel(name)

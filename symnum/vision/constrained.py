@@ -35,6 +35,7 @@ from scipy.optimize import least_squares
 from scipy.spatial.transform import Rotation
 
 from symnum import kernels
+from symnum._compat import renamed_keywords
 from symnum.proving import constructive_order, reducing_set
 
 __all__ = [
@@ -98,9 +99,14 @@ class Parametrisation:
     steps: list = field(default_factory=list, repr=False)
 
     @classmethod
-    def build(cls, model, seed=0, approximate=None):
-        """Run Algorithm 5 on a :class:`~symnum.vision.scene_model.SceneModel` and compile its rules."""
-        result = constructive_order(model.description(), seed=seed, approximate=approximate)
+    @renamed_keywords(seed="rng")
+    def build(cls, model, rng=0, approximate=None):
+        """Run Algorithm 5 on a :class:`~symnum.vision.scene_model.SceneModel` and compile its rules.
+
+        ``rng`` (a seed or a numpy Generator; ``seed=`` is its deprecated alias) draws the random instances of
+        the constructive order.
+        """
+        result = constructive_order(model.description(), rng=rng, approximate=approximate)
         if not result.success:
             raise ValueError(f"{model.name}: Algorithm 5 found no generic construction")
         rs = reducing_set(result)

@@ -200,7 +200,7 @@ def test_krawczyk_proves_and_refuses():
 
 def test_exact_dimension_helpers():
     assert gbsolve.hilbert_dimension([(1, 0, 0)], 3) == 2
-    info = gbsolve.modular_dimension(_core.terms([X**2 - 2, Y**2 - X], [X, Y]), 2, primes=3, seed=1)
+    info = gbsolve.modular_dimension(_core.terms([X**2 - 2, Y**2 - X], [X, Y]), 2, primes=3, rng=1)
     assert info["dimension"] == 0 and info["degree"] == 4 and info["agree"] and len(info["primes"]) == 3
 
 

@@ -53,7 +53,7 @@ def _facts(name, degrees=30):
 @pytest.mark.parametrize("name", sorted(DEFS))
 def test_the_sketch_draws_the_facts(name):
     p = _problem(name)
-    fig = S.draw(p, DEFS, seed=3, goal=False)
+    fig = S.draw(p, DEFS, rng=3, goal=False)
     for fact in _facts(name):
         args = [int(a) if a.lstrip("-").isdigit() else fig.points[a] for a in fact.args]
         assert S.residual(fact.name, args) < 1e-9, (name, str(fact))
@@ -69,7 +69,7 @@ SLOW = {"2l1c"}
 )
 def test_the_statement_is_the_figure_and_proves_the_facts(name):
     p = _problem(name)
-    fig = S.draw(p, DEFS, seed=3, goal=False)
+    fig = S.draw(p, DEFS, rng=3, goal=False)
     t = translate(p, DEFS, figure=fig)
     assert t.mismatch < FIT_TOL
     for fact in _facts(name):
@@ -83,7 +83,7 @@ def test_the_statement_is_the_figure_and_proves_the_facts(name):
 def test_s_angle_is_exact(degrees):
     """The angle enters through tan's minimal polynomial (t² − 4t + 1 for 15°), never as a float."""
     p = _problem("s_angle", degrees)
-    fig = S.draw(p, DEFS, seed=1, goal=False)
+    fig = S.draw(p, DEFS, rng=1, goal=False)
     for fact in _facts("s_angle", degrees):
         args = [int(a) if a.lstrip("-").isdigit() else fig.points[a] for a in fact.args]
         assert S.residual(fact.name, args) < 1e-9
@@ -97,12 +97,12 @@ def test_s_angle_is_exact(degrees):
 def test_s_angle_of_higher_degree_is_reported():
     p = _problem("s_angle", 20)
     with pytest.raises(Untranslatable, match="tan 20° has degree"):
-        translate(p, DEFS, seed=1)
+        translate(p, DEFS, rng=1)
 
 
 def test_trisect_is_a_cubic_root_the_figure_picks():
     """The trisector is a root of a cubic (three lines θ/3 + kπ/3 mod π); the figure's is the internal one."""
-    t = translate(_problem("trisect"), DEFS, seed=3)
+    t = translate(_problem("trisect"), DEFS, rng=3)
     m = coordinate_model(t.statement)
     assert sorted(e.degree for e in m.chain)[-1] == 3 and t.mismatch < FIT_TOL
     assert any("root" in c and "of 3" in c for c in t.choices)

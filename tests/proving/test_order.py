@@ -51,7 +51,7 @@ TRACE_11 = [  # spec §5.2, Example 11, steps 1-7 with the braces (remaining can
 @pytest.mark.parametrize("seed", [0, 1])
 def test_28_example_10_trace(seed):
     d = Description.parse(EXAMPLE_10)
-    r = constructive_order(d, seed=seed)
+    r = constructive_order(d, rng=seed)
     assert r.initial == _tuples(
         "(P1,3,1,3) (P2,3,1,3) (P3,3,1,3) (P4,3,1,3) (l1,4,2,3) (l2,4,2,3) (l3,4,2,4) (l4,4,2,4) (H,3,3,4)"
     )
@@ -61,7 +61,7 @@ def test_28_example_10_trace(seed):
 
 def test_28_example_11_trace_degenerate_h4_then_backtrack():
     d = Description.parse(EXAMPLE_11)
-    r = constructive_order(d, seed=0)
+    r = constructive_order(d, rng=0)
     for step, (name, braces, state) in zip(r.trace, TRACE_11, strict=False):
         assert (step.chosen, step.state, step.event) == (name, _tuples(state), "build")
         if braces is not None:  # the thesis prints no braces at step 1 (spec §5.2 trace)
@@ -74,7 +74,7 @@ def test_28_example_11_trace_degenerate_h4_then_backtrack():
 
 def test_28_example_9_l4_before_l2_and_forced_order_fails():
     d = Description.parse(EXAMPLE_9)
-    r = constructive_order(d, seed=0)
+    r = constructive_order(d, rng=0)
     assert r.success and r.order.index("l4") < r.order.index("l2")
     assert build_in_order(d, ["P1", "l1", "l3", "P2", "l2"])[1] == ("impossible", "l4 has no position")
     assert build_in_order(d, ["P1", "l1", "l3", "P2", "l4", "l2"])[1] is None
@@ -82,7 +82,7 @@ def test_28_example_9_l4_before_l2_and_forced_order_fails():
 
 def test_reducing_set_is_triangular_and_counts_free_parameters():
     d = Description.parse(EXAMPLE_10)
-    r = constructive_order(d, seed=0)
+    r = constructive_order(d, rng=0)
     rs = reducing_set(r)
     assert [x["name"] for x in rs] == r.order
     assert sum(len(x["free"]) for x in rs) == r.free_parameters

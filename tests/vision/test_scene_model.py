@@ -30,7 +30,7 @@ def test_31_arcades_counts():
 
 def test_31_arcades_order_and_free_parameters():
     m = sm.read_model(ARCADES)
-    r = constructive_order(m.description(), seed=0)
+    r = constructive_order(m.description(), rng=0)
     assert r.success and sorted(r.order) == sorted(m.objects) and r.free_parameters == 30
     # objects that carry free parameters, and how many (spec §7.3, from the printed free-variable list)
     free = {n: d for n, d in r.dofs.items() if d}

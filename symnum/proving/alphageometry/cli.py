@@ -49,7 +49,7 @@ def run(args, methods, progress_bar):
     except (AGSyntaxError, CorpusNotFoundError, KeyError) as exc:
         print(f"symnum prove: --ag: {exc}", file=sys.stderr)
         return 2
-    prepared = prepare_all(problems, defs, seed=args.seed)
+    prepared = prepare_all(problems, defs, rng=args.seed)
     if args.to_thm:
         written, skipped = thm_files(prepared, args.to_thm)
         print(f"wrote {len(written)} statements to {args.to_thm}")

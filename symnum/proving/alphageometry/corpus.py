@@ -32,6 +32,8 @@ import math
 from collections import Counter
 from dataclasses import dataclass, field
 
+from symnum._compat import renamed_keywords
+
 from ..backends import _FigureFloats
 from ..construction import Builder
 from ..errors import DegenerateConstruction, NotSupported
@@ -95,11 +97,13 @@ def goal_residual(statement, goal, names):
     return S.residual(goal.name, [pts[names.get(a, a)] for a in goal.args])
 
 
-def prepare(problem, defs, seed=0, branches=True):
-    """A :class:`Prepared` problem: its figure (seeded), translation and checks."""
+@renamed_keywords(seed="rng")
+def prepare(problem, defs, rng=0, branches=True):
+    """A :class:`Prepared` problem: its figure (drawn from `rng`, a seed or a Generator; ``seed=`` is its
+    deprecated alias), translation and checks."""
     out = Prepared(problem)
     try:
-        t = translate(problem, defs, seed=seed)
+        t = translate(problem, defs, rng=rng)
     except Untranslatable as exc:
         out.error = str(exc)
         out.unsupported = [str(exc).split(":", 1)[0].replace("construction ", "").strip("'")]
@@ -126,8 +130,10 @@ def branch_of(statement):
     return {"kind": kind, "roots": list(m.branches), "quadratic": quad}
 
 
-def prepare_all(problems, defs, seed=0, branches=True):
-    return [prepare(p, defs, seed, branches) for p in problems]
+@renamed_keywords(seed="rng")
+def prepare_all(problems, defs, rng=0, branches=True):
+    """:func:`prepare` of every problem, each figure drawn from `rng` (``seed=`` is its deprecated alias)."""
+    return [prepare(p, defs, rng, branches) for p in problems]
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -22,7 +22,7 @@ Examples
 >>> text = "a b c = triangle a b c;"
 >>> text += " m = midpoint m a b; o = circle o a b c ? perp o m a b"
 >>> p = parse_problem("demo", text, defs)
->>> fig = draw(p, defs, seed=0)
+>>> fig = draw(p, defs, rng=0)
 >>> sorted(fig.points), fig.goal_residual < 1e-9
 (['a', 'b', 'c', 'm', 'o'], True)
 """
@@ -32,6 +32,8 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from symnum._compat import renamed_keywords
 
 from .figure_checks import MARGIN, holds, residual
 from .plane import (
@@ -477,16 +479,19 @@ def _fix(z, objs):
     return min(cands, key=lambda c: abs(c - z))
 
 
-def draw(problem, defs, seed=0, tries=200, goal=True):
-    """The :class:`Figure` of `problem`: drawn with ``numpy.random.default_rng(seed)``, again until every
-    precondition holds and (``goal=True``) the goal holds at 1e-9, at most `tries` times.
+@renamed_keywords(seed="rng")
+def draw(problem, defs, rng=0, tries=200, goal=True):
+    """The :class:`Figure` of `problem`: drawn with ``numpy.random.default_rng(rng)`` (a seed or a Generator;
+    ``seed=`` is its deprecated alias), again until every precondition holds and (``goal=True``) the goal
+    holds at 1e-9, at most `tries` times.
 
     Raises
     ------
     SketchError
         When no draw was accepted (the last reason in the message).
     """
-    rng = np.random.default_rng(seed)
+    seed = None if isinstance(rng, np.random.Generator) else rng  # what the figure can say it was drawn with
+    rng = np.random.default_rng(rng)
     last = ""
     for k in range(1, tries + 1):
         points, choices = {}, {}

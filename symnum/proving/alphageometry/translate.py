@@ -43,6 +43,8 @@ True
 
 from dataclasses import dataclass, field
 
+from symnum._compat import renamed_keywords
+
 from ..statement import Call, Statement, _check
 from . import sketch as S
 from .constructions import EMITTERS, _clause
@@ -167,8 +169,10 @@ def _normalise(t):
         t.values[f"y_{free[1]}"] = 0.0
 
 
-def translate(problem, defs, figure=None, seed=0):
-    """The :class:`Translation` of `problem` (its figure drawn with `seed` unless given).
+@renamed_keywords(seed="rng")
+def translate(problem, defs, figure=None, rng=0):
+    """The :class:`Translation` of `problem` (its figure drawn from `rng`, a seed or a numpy Generator,
+    unless given; ``seed=`` is its deprecated alias).
 
     Raises
     ------
@@ -177,7 +181,7 @@ def translate(problem, defs, figure=None, seed=0):
     SketchError
         When the statement cannot be fitted to the figure.
     """
-    figure = figure if figure is not None else S.draw(problem, defs, seed=seed)
+    figure = figure if figure is not None else S.draw(problem, defs, rng=rng)
     names = point_names(problem)
     e = _Emitter(figure, names)
     at, e.frame = _angle_frame(problem)

@@ -1,0 +1,91 @@
+"""Old keyword names kept working while callers move to the house's names (DESIGN.md, "Arguments and
+results").
+
+:func:`renamed_keywords` wraps a function whose parameter was renamed (``seed`` → ``rng``, ``deadline`` →
+``timeout``): the old keyword still works, with a :class:`DeprecationWarning` that names the new one, and
+gives the same result because it is passed on unchanged as the new one. :func:`python_random` turns an
+``rng`` into the :class:`random.Random` that the pure-Python draws use (the same stream as before for an
+integer seed).
+
+Examples
+--------
+>>> import warnings
+>>> @renamed_keywords(seed="rng")
+... def draw(n, rng=0):
+...     return rng
+>>> draw(3, rng=5)
+5
+>>> with warnings.catch_warnings(record=True) as caught:
+...     warnings.simplefilter("always")
+...     draw(3, seed=5)
+5
+>>> print(caught[0].category.__name__, caught[0].message)
+DeprecationWarning draw(seed=...) is deprecated: use rng=...
+>>> draw(3, seed=1, rng=2)
+Traceback (most recent call last):
+    ...
+TypeError: draw() got both rng= and its deprecated alias seed=
+"""
+
+import functools
+import random
+import warnings
+
+import numpy as np
+
+__all__ = ["python_random", "renamed_keywords"]
+
+
+def renamed_keywords(**renames):
+    """Decorator: each ``old="new"`` keeps the keyword ``old`` as a deprecated alias of parameter ``new``.
+
+    Parameters
+    ----------
+    **renames : str
+        Old keyword name → new parameter name of the decorated function.
+
+    Returns
+    -------
+    callable
+        A decorator; the wrapped function has the decorated one's signature and docstring
+        (``functools.wraps``), so ``help`` and the API pages show only the new names.
+    """
+
+    def decorate(func):
+        name = func.__qualname__
+
+        @functools.wraps(func)
+        def wrapper(*args, **kwargs):
+            for old, new in renames.items():
+                if old in kwargs:
+                    if new in kwargs:
+                        raise TypeError(f"{name}() got both {new}= and its deprecated alias {old}=")
+                    # stacklevel 2: the warning points at the caller's line, the one to change
+                    warnings.warn(f"{name}({old}=...) is deprecated: use {new}=...", DeprecationWarning, 2)
+                    kwargs[new] = kwargs.pop(old)
+            return func(*args, **kwargs)
+
+        return wrapper
+
+    return decorate
+
+
+def python_random(rng):
+    """The :class:`random.Random` of an ``rng`` argument (a seed, a numpy Generator or None).
+
+    An integer seed (or None) seeds :class:`random.Random` directly, so the pure-Python draws are the ones
+    they were when the parameter was a ``seed``; a numpy Generator gives the seed of a fresh stream.
+
+    Examples
+    --------
+    >>> python_random(7).random() == random.Random(7).random()
+    True
+    >>> a = python_random(np.random.default_rng(0)).random()
+    >>> a == python_random(np.random.default_rng(0)).random()
+    True
+    """
+    if isinstance(rng, np.random.Generator):
+        return random.Random(int(rng.integers(2**63)))
+    if isinstance(rng, random.Random):
+        return rng
+    return random.Random(rng)
