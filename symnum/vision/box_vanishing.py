@@ -159,9 +159,8 @@ def rotation_from_vanishing(K, v):
     Examples
     --------
     >>> from scipy.spatial.transform import Rotation
-    >>> from symnum.vision.parallelepiped import TRUE_INTRINSICS, square_pixel_matrix
-    >>> K = square_pixel_matrix(*TRUE_INTRINSICS)
-    >>> R = Rotation.from_rotvec([0.3, 0.5, 0.2]).as_matrix()
+    >>> K = np.array([[800.0, 0, 320], [0, 800, 240], [0, 0, 1]])
+    >>> R = Rotation.from_euler("xyz", [0.1, -0.4, 0.7]).as_matrix()
     >>> bool(np.allclose(np.abs(rotation_from_vanishing(K, -(K @ R).T)), np.abs(R)))
     True
     """
