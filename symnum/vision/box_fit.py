@@ -11,6 +11,7 @@ from scipy.spatial.transform import Rotation
 
 from .box_model import CODES, TRUE_INTRINSICS, project_box, square_pixel_matrix
 from .box_vanishing import intrinsics_from_vanishing, rotation_from_vanishing, vanishing_points
+from .epipolar import skew
 
 
 def linear_box(points, K, R):
@@ -34,20 +35,12 @@ def linear_box(points, K, R):
     h = np.concatenate([points, np.ones(points.shape[:-1] + (1,))], -1)
     q = np.linalg.solve(K[..., None, :, :], h[..., None])[..., 0]  # (..., 8, 3)
     q = q / np.linalg.norm(q, axis=-1, keepdims=True)
-    cross = _skew(q)  # (..., 8, 3, 3)
+    cross = skew(q)  # (..., 8, 3, 3)
     M = np.asarray(R)[..., None, :, :] * (CODES - 0.5)[:, None, :]  # (..., 8, 3, 3)
     A = np.concatenate([cross, cross @ M], axis=-1).reshape(points.shape[:-2] + (24, 6))
     z = np.linalg.svd(A)[2][..., -1, :]
     z = z / z[..., 2:3]
     return z[..., :3], z[..., 3:]
-
-
-def _skew(q):
-    zero = np.zeros_like(q[..., 0])
-    x, y, w = q[..., 0], q[..., 1], q[..., 2]
-    return np.stack(
-        [np.stack([zero, -w, y], -1), np.stack([w, zero, -x], -1), np.stack([-y, x, zero], -1)], -2
-    )
 
 
 def box_residual(points, K, R, centre, dims):

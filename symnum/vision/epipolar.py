@@ -31,13 +31,24 @@ METHODS = ("Svd", "Bezout", "Optim")
 
 
 def skew(v):
-    """[v]_×, with [v]_× w = v × w (batched).
+    """[v]_×, with [v]_× w = v × w: batched over leading axes for numbers, a SymPy matrix for a symbolic v.
 
     Examples
     --------
     >>> skew([1.0, 2.0, 3.0]) @ [4.0, 5.0, 6.0]
     array([-3.,  6., -3.])
+    >>> a, b, c = sp.symbols("a b c")
+    >>> skew(sp.Matrix([a, b, c])) * sp.Matrix([a, b, c])
+    Matrix([
+    [0],
+    [0],
+    [0]])
     """
+    if isinstance(v, sp.MatrixBase) or (
+        isinstance(v, (list, tuple)) and any(isinstance(c, sp.Basic) for c in v)
+    ):
+        x, y, w = v[0], v[1], v[2]
+        return sp.Matrix([[0, -w, y], [w, 0, -x], [-y, x, 0]])
     v = np.asarray(v, dtype=float)
     z = np.zeros(v.shape[:-1])
     x, y, w = v[..., 0], v[..., 1], v[..., 2]

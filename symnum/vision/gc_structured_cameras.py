@@ -6,6 +6,7 @@ generic camera (4.3).
 import numpy as np
 import sympy
 
+from .epipolar import skew
 from .gc_symbols import (
     F_SYM,
     L_PAR,
@@ -21,7 +22,6 @@ from .gc_symbols import (
     _dot,
     _form,
     _matrix,
-    _skew,
     _vector,
 )
 
@@ -66,7 +66,7 @@ def fundamental_from_f(p2, f):
 @_form
 def _map_match_rows():
     p2 = _vector("p2_", 3)
-    expr = _dot(MP, _skew(p2) * F_SYM * MC)
+    expr = _dot(MP, skew(p2) * F_SYM * MC)
     return [sympy.diff(expr, s) for s in F_SYM], [("p2", p2), ("m_p", MP), ("m_c", MC)]
 
 
@@ -110,7 +110,7 @@ def corollary3(F, plane, u, v):
 @_form
 def _corollary3_rows():
     p2 = _vector("p2_", 3)
-    expr = _corollary3_expr(_skew(p2) * F_SYM, PI)
+    expr = _corollary3_expr(skew(p2) * F_SYM, PI)
     return [sympy.diff(expr, s) for s in F_SYM], [("p2", p2), ("plane", PI), ("u", U), ("v", V)]
 
 

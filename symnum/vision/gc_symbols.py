@@ -64,7 +64,3 @@ F_SYM = _matrix("f", 3, 3)
 
 def _cols(m):
     return [m[:, i] for i in range(m.cols)]
-
-
-def _skew(v):
-    return sympy.Matrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
