@@ -3,9 +3,10 @@ results").
 
 :func:`renamed_keywords` wraps a function whose parameter was renamed (``seed`` → ``rng``, ``deadline`` →
 ``timeout``): the old keyword still works, with a :class:`DeprecationWarning` that names the new one, and
-gives the same result because it is passed on unchanged as the new one. :func:`python_random` turns an
-``rng`` into the :class:`random.Random` that the pure-Python draws use (the same stream as before for an
-integer seed).
+gives the same result because it is passed on unchanged as the new one. :func:`deprecated_alias` does the
+same for a renamed function (``eq46`` → ``generic_horizontal_plane_parallelism``, DESIGN.md "Names").
+:func:`python_random` turns an ``rng`` into the :class:`random.Random` that the pure-Python draws use (the
+same stream as before for an integer seed).
 
 Examples
 --------
@@ -33,7 +34,7 @@ import warnings
 
 import numpy as np
 
-__all__ = ["python_random", "renamed_keywords"]
+__all__ = ["deprecated_alias", "python_random", "renamed_keywords"]
 
 
 def renamed_keywords(**renames):
@@ -68,6 +69,51 @@ def renamed_keywords(**renames):
         return wrapper
 
     return decorate
+
+
+def deprecated_alias(new, old_name):
+    """The function ``old_name``: calls `new` unchanged after a :class:`DeprecationWarning` naming it.
+
+    For public names that were renamed (the thesis-numbered ones, DESIGN.md "Names"): the old name stays
+    importable where it was documented, and gives the same result.
+
+    Parameters
+    ----------
+    new : callable
+        The function under its new name.
+    old_name : str
+        The name the alias is bound to.
+
+    Returns
+    -------
+    callable
+        A wrapper with `new`'s signature whose ``__wrapped__`` is `new`.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> def double(x):
+    ...     return 2 * x
+    >>> twice = deprecated_alias(double, "twice")
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     twice(4)
+    8
+    >>> print(caught[0].category.__name__, caught[0].message)
+    DeprecationWarning twice() is deprecated: use double()
+    >>> twice.__wrapped__ is double
+    True
+    """
+
+    @functools.wraps(new)
+    def alias(*args, **kwargs):
+        # stacklevel 2: the warning points at the caller's line, the one to change
+        warnings.warn(f"{old_name}() is deprecated: use {new.__name__}()", DeprecationWarning, 2)
+        return new(*args, **kwargs)
+
+    alias.__name__ = alias.__qualname__ = old_name
+    alias.__doc__ = f"Deprecated alias of :func:`{new.__name__}` (same arguments, same result)."
+    return alias
 
 
 def python_random(rng):

@@ -34,6 +34,7 @@ Examples
 
 import sympy
 
+from symnum._compat import deprecated_alias
 from symnum._sympy import as_sympy
 from symnum.algebra.bracket_gc import GCExpression, join
 from symnum.algebra.bracket_points import INFINITY
@@ -43,7 +44,7 @@ __all__ = [
     "BracketRatio",
     "circular_points",
     "collinear",
-    "lemma8_identity",
+    "collinearity_identity",
     "cramer_relation",
     "concurrent",
     "cross_ratio",
@@ -177,16 +178,17 @@ def collinear(a, b, c, e=None, f=None):
     return _br(a, b, e) * _br(a, c, f) - _br(a, b, f) * _br(a, c, e)
 
 
-def lemma8_identity(a, b, c, e, f, printed=False):
-    """``|A,B,C||A,E,F| − (|A,B,E||A,C,F| − |A,B,F||A,C,E|)`` ≡ 0 (Lemma 8, corrected sign, spec §12).
+def collinearity_identity(a, b, c, e, f, printed=False):
+    """The identity between the two forms of :func:`collinear` (Bondyfalat 2000, Lemma 8, corrected sign).
 
-    ``printed=True`` gives the thesis's right-hand side ``|A,B,F||A,C,E| − |A,B,E||A,C,F|``, not an
-    identity.
+    ``|A,B,C||A,E,F| − (|A,B,E||A,C,F| − |A,B,F||A,C,E|)`` ≡ 0 (spec §12); ``printed=True`` gives the
+    thesis's right-hand side ``|A,B,F||A,C,E| − |A,B,E||A,C,F|``, not an identity.
 
     Examples
     --------
     >>> from symnum.algebra.straighten import straighten
-    >>> straighten(lemma8_identity(*"abcef")) == 0, straighten(lemma8_identity(*"abcef", printed=True)) == 0
+    >>> fixed, printed = collinearity_identity(*"abcef"), collinearity_identity(*"abcef", printed=True)
+    >>> straighten(fixed) == 0, straighten(printed) == 0
     (True, False)
     """
     rhs = _br(a, b, e) * _br(a, c, f) - _br(a, b, f) * _br(a, c, e)
@@ -537,9 +539,10 @@ def _q2(x, y, rank):
     return _q(x1, y1, rank) * _q(x2, y2, rank) - _q(x1, y2, rank) * _q(x2, y1, rank)
 
 
-#: Lemma 21 sign patterns ε_XY (rows X = A, B, C; columns Y = D, E, F).
-LEMMA21_SIGNS = ((1, -1, 1), (-1, 1, -1), (1, -1, 1))
-LEMMA21_SIGNS_PRINTED = ((1, -1, 1), (-1, 1, -1), (1, 1, -1))
+#: The sign pattern ε_XY of :func:`orthogonal_planes` (Lemma 21; rows X = A, B, C; columns Y = D, E, F).
+ORTHOGONAL_PLANES_SIGNS = ((1, -1, 1), (-1, 1, -1), (1, -1, 1))
+#: The pattern as the thesis prints it (Lemma 21, spec §12).
+ORTHOGONAL_PLANES_SIGNS_PRINTED = ((1, -1, 1), (-1, 1, -1), (1, 1, -1))
 
 
 def orthogonal_planes(a, b, c, d, e, f, H=None, printed=False):
@@ -556,7 +559,7 @@ def orthogonal_planes(a, b, c, d, e, f, H=None, printed=False):
     >>> orthogonal_planes(*"abcdef").evaluate(pts), orthogonal_planes(*"abcdef", printed=True).evaluate(pts)
     (0, -8)
     """
-    signs = LEMMA21_SIGNS_PRINTED if printed else LEMMA21_SIGNS
+    signs = ORTHOGONAL_PLANES_SIGNS_PRINTED if printed else ORTHOGONAL_PLANES_SIGNS
     xs, ys = (a, b, c), (d, e, f)
     total = constant(0, 4)
     for i, x in enumerate(xs):
@@ -565,3 +568,7 @@ def orthogonal_planes(a, b, c, d, e, f, H=None, printed=False):
             y_hat = tuple(p for k, p in enumerate(ys) if k != j)
             total = total + signs[i][j] * _h(x, H, 4) * _h(y, H, 4) * _q2(x_hat, y_hat, 4)
     return total
+
+
+# The thesis-numbered name (issue 18, item 5), importable where it was documented, with a DeprecationWarning.
+lemma8_identity = deprecated_alias(collinearity_identity, "lemma8_identity")

@@ -42,7 +42,13 @@ from .decompose import (
     svd_angles,
 )
 from .generate import adversarial_rotations, haar_rotations, random_rotations, rotations_from_angles
-from .isoclinic import isoclinic_angles, isoclinic_factors, isoclinic_signs, property_9
+from .isoclinic import (
+    isoclinic_angles,
+    isoclinic_factors,
+    isoclinic_signs,
+    plane_rotation_isoclinic_factors,
+    property_9,  # noqa: F401 (the deprecated alias of plane_rotation_isoclinic_factors stays importable)
+)
 from .logexp import bivector_split, rotor_exp, rotor_log
 from .three_d import SEQUENCES, Rotation3D, elementary, matrix_to_quat, quat_to_euler_zyx, quat_to_matrix
 
@@ -65,7 +71,7 @@ __all__ = [
     "matrix_to_quat",
     "noise_beta",
     "plane_rotation",
-    "property_9",
+    "plane_rotation_isoclinic_factors",
     "quat_to_euler_zyx",
     "quat_to_matrix",
     "random_rotations",

@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from symnum._compat import deprecated_alias
+
 from .decompose import plane_rotation
 
 
@@ -89,16 +91,17 @@ def isoclinic_factors(decomposition):
     return factors, error
 
 
-def property_9(u1, u2, theta):
-    """``R_{P1}(θ) = [R_{P1}(θ/2) R_{P2}(θ/2)] · [R_{P1}(θ/2) R_{P2}(−θ/2)]`` (Property 9, n > 3).
+def plane_rotation_isoclinic_factors(u1, u2, theta):
+    """The left and right isoclinic factors of a plane rotation (Richard 2011, Property 9).
 
-    ``u1, u2`` are orthonormal pairs (shape ``(2, n)``) of two completely orthogonal planes; returns the
-    left and right isoclinic factors.
+    ``R_{P1}(θ) = [R_{P1}(θ/2) R_{P2}(θ/2)] · [R_{P1}(θ/2) R_{P2}(−θ/2)]`` for n > 3: ``u1, u2`` are
+    orthonormal pairs (shape ``(2, n)``) of two completely orthogonal planes P1, P2; returns the two
+    bracketed factors (left, right).
 
     Examples
     --------
     >>> e = np.eye(4)
-    >>> left, right = property_9(e[[0, 1]], e[[2, 3]], 0.8)
+    >>> left, right = plane_rotation_isoclinic_factors(e[[0, 1]], e[[2, 3]], 0.8)
     >>> bool(np.allclose(left @ right, plane_rotation(e[0], e[1], 0.8)))
     True
     """
@@ -106,3 +109,7 @@ def property_9(u1, u2, theta):
     left = plane_rotation(*u1, half) @ plane_rotation(*u2, half)
     right = plane_rotation(*u1, half) @ plane_rotation(*u2, -half)
     return left, right
+
+
+# The thesis-numbered name (issue 18, item 5), importable where it was documented, with a DeprecationWarning.
+property_9 = deprecated_alias(plane_rotation_isoclinic_factors, "property_9")

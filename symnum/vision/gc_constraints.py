@@ -27,11 +27,13 @@ Examples
 True
 """
 
+import warnings
 from fractions import Fraction
 
 import numpy as np
 import sympy
 
+from symnum._compat import deprecated_alias
 from symnum._sympy import as_sympy
 
 from .gc_image_lines import (
@@ -45,14 +47,12 @@ from .gc_image_lines import (
     parallelism_brackets,
 )
 from .gc_structured_cameras import (
-    _corollary3,
-    _corollary3_rows,
     _generic_matrix,
     _map_match_rows,
     _photo_map_fundamental,
+    _vertical_plane_parallelism,
+    _vertical_plane_parallelism_rows,
     base_matrix,
-    corollary3,
-    corollary3_rows,
     four_parameter_decomposition,
     four_parameter_matrix,
     fundamental_from_f,
@@ -60,36 +60,38 @@ from .gc_structured_cameras import (
     map_match_rows,
     photo_map_fundamental,
     two_parameter_matrix,
+    vertical_plane_parallelism,
+    vertical_plane_parallelism_rows,
 )
 from .gc_structured_equations import (
-    _eq34,
-    _eq34_rows,
-    _eq35,
-    _eq37,
-    _eq37_rows,
-    _eq44,
-    _eq44_rows,
-    _eq45,
-    _eq46,
-    _eq46_rows,
-    eq34,
-    eq34_rows,
-    eq35,
-    eq37,
-    eq37_rows,
-    eq44,
-    eq44_rows,
-    eq45,
-    eq46,
-    eq46_rows,
+    _generic_horizontal_plane_orthogonality,
+    _generic_horizontal_plane_parallelism,
+    _generic_horizontal_plane_parallelism_rows,
+    _generic_vertical_plane_orthogonality,
+    _generic_vertical_plane_orthogonality_rows,
+    _horizontal_plane_orthogonality,
+    _horizontal_plane_parallelism,
+    _horizontal_plane_parallelism_rows,
+    _vertical_plane_orthogonality,
+    _vertical_plane_orthogonality_rows,
+    generic_horizontal_plane_orthogonality,
+    generic_horizontal_plane_parallelism,
+    generic_horizontal_plane_parallelism_rows,
+    generic_vertical_plane_orthogonality,
+    generic_vertical_plane_orthogonality_rows,
+    horizontal_plane_orthogonality,
+    horizontal_plane_parallelism,
+    horizontal_plane_parallelism_rows,
+    vertical_plane_orthogonality,
+    vertical_plane_orthogonality_rows,
 )
 from .gc_symbols import MAP_CAMERA
 from .gc_two_cameras import (
-    _bilinear_41,
     _fundamental_pq,
+    _match_bilinear_form,
     _structured_basis,
-    bilinear_41,
     fundamental_pq,
+    match_bilinear_form,
     structured_fundamental_basis,
     structured_fundamental_symbolic,
 )
@@ -104,25 +106,25 @@ __all__ = [
     "photo_map_fundamental",
     "fundamental_from_f",
     "map_match_rows",
-    "corollary3",
-    "corollary3_rows",
+    "vertical_plane_parallelism",
+    "vertical_plane_parallelism_rows",
     "base_matrix",
     "four_parameter_decomposition",
     "four_parameter_matrix",
     "two_parameter_matrix",
     "generic_matrix",
-    "eq34",
-    "eq34_rows",
-    "eq35",
-    "eq37",
-    "eq37_rows",
-    "eq44",
-    "eq44_rows",
-    "eq45",
-    "eq46",
-    "eq46_rows",
+    "vertical_plane_orthogonality",
+    "vertical_plane_orthogonality_rows",
+    "horizontal_plane_orthogonality",
+    "horizontal_plane_parallelism",
+    "horizontal_plane_parallelism_rows",
+    "generic_vertical_plane_orthogonality",
+    "generic_vertical_plane_orthogonality_rows",
+    "generic_horizontal_plane_orthogonality",
+    "generic_horizontal_plane_parallelism",
+    "generic_horizontal_plane_parallelism_rows",
     "fundamental_pq",
-    "bilinear_41",
+    "match_bilinear_form",
     "structured_fundamental_basis",
     "structured_fundamental_symbolic",
     "symbolic_form",
@@ -137,23 +139,46 @@ FORMS = {
     "parallelism": _parallelism,
     "photo_map_fundamental": _photo_map_fundamental,
     "map_match_rows": _map_match_rows,
-    "corollary3": _corollary3,
-    "corollary3_rows": _corollary3_rows,
+    "vertical_plane_parallelism": _vertical_plane_parallelism,
+    "vertical_plane_parallelism_rows": _vertical_plane_parallelism_rows,
     "generic_matrix": _generic_matrix,
-    "eq34": _eq34,
-    "eq34_rows": _eq34_rows,
-    "eq35": _eq35,
-    "eq37": _eq37,
-    "eq37_rows": _eq37_rows,
-    "eq44": _eq44,
-    "eq44_rows": _eq44_rows,
-    "eq45": _eq45,
-    "eq46": _eq46[False],
-    "eq46_printed": _eq46[True],
-    "eq46_rows": _eq46_rows,
+    "vertical_plane_orthogonality": _vertical_plane_orthogonality,
+    "vertical_plane_orthogonality_rows": _vertical_plane_orthogonality_rows,
+    "horizontal_plane_orthogonality": _horizontal_plane_orthogonality,
+    "horizontal_plane_parallelism": _horizontal_plane_parallelism,
+    "horizontal_plane_parallelism_rows": _horizontal_plane_parallelism_rows,
+    "generic_vertical_plane_orthogonality": _generic_vertical_plane_orthogonality,
+    "generic_vertical_plane_orthogonality_rows": _generic_vertical_plane_orthogonality_rows,
+    "generic_horizontal_plane_orthogonality": _generic_horizontal_plane_orthogonality,
+    "generic_horizontal_plane_parallelism": _generic_horizontal_plane_parallelism[False],
+    "generic_horizontal_plane_parallelism_printed": _generic_horizontal_plane_parallelism[True],
+    "generic_horizontal_plane_parallelism_rows": _generic_horizontal_plane_parallelism_rows,
     "fundamental_pq": _fundamental_pq,
-    "bilinear_41": _bilinear_41,
+    "match_bilinear_form": _match_bilinear_form,
     "structured_fundamental_basis": _structured_basis,
+}
+
+
+# The thesis-numbered names these functions had (issue 18, item 5): importable here, where they were
+# documented, with a DeprecationWarning; the thesis's numbers are in each docstring and under papers/.
+corollary3 = deprecated_alias(vertical_plane_parallelism, "corollary3")
+corollary3_rows = deprecated_alias(vertical_plane_parallelism_rows, "corollary3_rows")
+eq34 = deprecated_alias(vertical_plane_orthogonality, "eq34")
+eq34_rows = deprecated_alias(vertical_plane_orthogonality_rows, "eq34_rows")
+eq35 = deprecated_alias(horizontal_plane_orthogonality, "eq35")
+eq37 = deprecated_alias(horizontal_plane_parallelism, "eq37")
+eq37_rows = deprecated_alias(horizontal_plane_parallelism_rows, "eq37_rows")
+eq44 = deprecated_alias(generic_vertical_plane_orthogonality, "eq44")
+eq44_rows = deprecated_alias(generic_vertical_plane_orthogonality_rows, "eq44_rows")
+eq45 = deprecated_alias(generic_horizontal_plane_orthogonality, "eq45")
+eq46 = deprecated_alias(generic_horizontal_plane_parallelism, "eq46")
+eq46_rows = deprecated_alias(generic_horizontal_plane_parallelism_rows, "eq46_rows")
+bilinear_41 = deprecated_alias(match_bilinear_form, "bilinear_41")
+_DEPRECATED = (corollary3, corollary3_rows, eq34, eq34_rows, eq35, eq37, eq37_rows, eq44, eq44_rows, eq45,
+               eq46, eq46_rows, bilinear_41)  # fmt: skip
+# The old FORMS keys, still read by symbolic_form (with a DeprecationWarning).
+_DEPRECATED_FORMS = {alias.__name__: alias.__wrapped__.__name__ for alias in _DEPRECATED} | {
+    "eq46_printed": "generic_horizontal_plane_parallelism_printed"
 }
 
 
@@ -173,6 +198,12 @@ def symbolic_form(name, *values):
     >>> symbolic_form("back_projection", [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 1]], [0, 0, 1, -2], [1, 2, 1])
     [-3, -6, -2, -1]
     """
+    if name in _DEPRECATED_FORMS:
+        new = _DEPRECATED_FORMS[name]
+        warnings.warn(f"symbolic_form({name!r}) is deprecated: use {new!r}", DeprecationWarning, 2)
+        name = new
+    if name not in FORMS:
+        raise ValueError(f"name: no compiled equation {name!r}; FORMS has {', '.join(FORMS)}")
     exprs, inputs = FORMS[name].symbolic()
     if not values:
         return exprs, inputs

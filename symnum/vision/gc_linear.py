@@ -168,7 +168,7 @@ def _camera_base(scene, frame, k, lines, cond):
     if par:
         planes = np.array([_normalized_plane(scene, frame, pl) for pl, _, _ in par])
         u, v = (np.array([lines[r[i]] for r in par]) for i in (1, 2))
-        rows.append(gc.corollary3_rows(p2, planes, u, v))
+        rows.append(gc.vertical_plane_parallelism_rows(p2, planes, u, v))
     rows = np.concatenate(rows)
     basis = _basis_orthogonal(p2)
     # f = basis g (g 2×3): row_g[a, j] = Σ_i row_f[i, j] basis[i, a].
@@ -215,11 +215,15 @@ def _global_l13(scene, frame, bases, x, lines_all, cond):
         ortho = [(pl, seg) for pl, _vseg, seg in scene.orthogonal_vertical if seg in lines]
         if ortho:
             pis = np.array([planes[pl] for pl, _ in ortho])
-            rows.append(gc.eq44_rows(bases[k], pis, np.array([lines[seg] for _, seg in ortho]), x[k]))
+            rows.append(
+                gc.generic_vertical_plane_orthogonality_rows(
+                    bases[k], pis, np.array([lines[seg] for _, seg in ortho]), x[k]
+                )
+            )
         par = [(a, b) for a, b in scene.parallel_horizontal if a in lines and b in lines]
         if par:
             u, v = (np.array([lines[r[i]] for r in par]) for i in (0, 1))
-            rows.append(gc.eq46_rows(bases[k], u, v, x[k]))
+            rows.append(gc.generic_horizontal_plane_parallelism_rows(bases[k], u, v, x[k]))
     if not rows:
         raise ValueError("l_1, l_3 need 'o' (orthogonality in a vertical plane) or 'P' records")
     rows = np.concatenate(rows)

@@ -82,47 +82,51 @@ def map_match_rows(p2, m_p, m_c):
     return _map_match_rows()(p2, m_p, m_c)
 
 
-def _corollary3_expr(F, pi):
+def _vertical_plane_parallelism_expr(F, pi):
     """⟨π_1 F² − π_3 F¹, (u×v)⟩ (Cor. 3) for a vertical plane (π_2 = 0)."""
     return _dot(pi[0] * F[:, 1] - pi[2] * F[:, 0], U.cross(V))
 
 
 @_form
-def _corollary3():
+def _vertical_plane_parallelism():
     F = _matrix("F", 3, 3)
-    return _corollary3_expr(F, PI), [("F", F), ("plane", PI), ("u", U), ("v", V)]
+    return _vertical_plane_parallelism_expr(F, PI), [("F", F), ("plane", PI), ("u", U), ("v", V)]
 
 
-def corollary3(F, plane, u, v):
-    """Cor. 3: ⟨π_1 F² − π_3 F¹, u × v⟩ = 0 for parallel lines u, v of a vertical plane (linear in F).
+def vertical_plane_parallelism(F, plane, u, v):
+    """Image lines parallel in a vertical plane, photo↔map F (Bondyfalat 2000, Corollary 3).
+
+    ⟨π_1 F² − π_3 F¹, u × v⟩ = 0 for parallel lines u, v of a vertical plane (linear in F).
 
     Examples
     --------
     >>> P = np.hstack([np.eye(3), [[0.0], [0], [5]]])
     >>> wall = [0.0, 0, 1, -2]                        # the vertical plane z = 2
     >>> u = np.cross([0.0, 0, 7], [1.0, 0, 7]); v = np.cross([0.0, 1, 7], [1.0, 1, 7])
-    >>> float(corollary3(photo_map_fundamental(P), wall, u, v))
+    >>> float(vertical_plane_parallelism(photo_map_fundamental(P), wall, u, v))
     0.0
     """
-    return _corollary3()(F, plane, u, v)
+    return _vertical_plane_parallelism()(F, plane, u, v)
 
 
 @_form
-def _corollary3_rows():
+def _vertical_plane_parallelism_rows():
     p2 = _vector("p2_", 3)
-    expr = _corollary3_expr(skew(p2) * F_SYM, PI)
+    expr = _vertical_plane_parallelism_expr(skew(p2) * F_SYM, PI)
     return [sympy.diff(expr, s) for s in F_SYM], [("p2", p2), ("plane", PI), ("u", U), ("v", V)]
 
 
-def corollary3_rows(p2, plane, u, v):
-    """Rows in the 9 entries of f of Cor. 3 with F = [P²]_× f (§3.2 estimation).
+def vertical_plane_parallelism_rows(p2, plane, u, v):
+    """Rows in the 9 entries of f of parallels in a vertical plane (Bondyfalat 2000, Corollary 3).
+
+    :func:`vertical_plane_parallelism` with F = [P²]_× f, for the §3.2 estimation of the photo↔map F.
 
     Examples
     --------
-    >>> corollary3_rows([0.0, 1, 0], [1.0, 0, 0, 0], [1.0, 0, 0], [0.0, 1, 0]).shape
+    >>> vertical_plane_parallelism_rows([0.0, 1, 0], [1.0, 0, 0, 0], [1.0, 0, 0], [0.0, 1, 0]).shape
     (9,)
     """
-    return _corollary3_rows()(p2, plane, u, v)
+    return _vertical_plane_parallelism_rows()(p2, plane, u, v)
 
 
 def base_matrix(p2, F):

@@ -54,7 +54,7 @@ def fundamental_pq(P, Q):
 
 
 @_form
-def _bilinear_41():
+def _match_bilinear_form():
     rows = [
         MP[0] * P[1, :] - MP[1] * P[0, :],
         MP[1] * P[2, :] - MP[2] * P[1, :],
@@ -64,8 +64,10 @@ def _bilinear_41():
     return _det4_rows(*rows) / (MP[1] * MQ[1]), [("P", P), ("Q", Q), ("m_p", MP), ("m_q", MQ)]
 
 
-def bilinear_41(P, Q, m_p, m_q):
-    """B(m_P, m_Q) = det(system (4.1)) / (y_P y_Q) (Prop. 47), which equals m_Qᵀ F_{P,Q} m_P.
+def match_bilinear_form(P, Q, m_p, m_q):
+    """The bilinear form of a match between two photographs (Bondyfalat 2000, eq. (4.1), Prop. 47).
+
+    B(m_P, m_Q) = det(system (4.1)) / (y_P y_Q), which equals m_Qᵀ F_{P,Q} m_P.
 
     Examples
     --------
@@ -73,10 +75,10 @@ def bilinear_41(P, Q, m_p, m_q):
     >>> rng = np.random.default_rng(0)
     >>> P, Q = rng.normal(size=(2, 3, 4))
     >>> mp, mq = rng.normal(size=(2, 3))
-    >>> bool(np.isclose(bilinear_41(P, Q, mp, mq), mq @ fundamental_pq(P, Q) @ mp))
+    >>> bool(np.isclose(match_bilinear_form(P, Q, mp, mq), mq @ fundamental_pq(P, Q) @ mp))
     True
     """
-    return _bilinear_41()(P, Q, m_p, m_q)
+    return _match_bilinear_form()(P, Q, m_p, m_q)
 
 
 @functools.cache

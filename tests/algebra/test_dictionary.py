@@ -51,7 +51,7 @@ def test_cramer_relation_is_identically_zero():
 
 def test_lemma8_corrected_sign_expands_to_zero_printed_does_not():
     x = symbolic("abcef", 3)
-    fixed, printed = gd.lemma8_identity(*"abcef"), gd.lemma8_identity(*"abcef", printed=True)
+    fixed, printed = gd.collinearity_identity(*"abcef"), gd.collinearity_identity(*"abcef", printed=True)
     assert sympy.expand(to_sympy(fixed, x)) == 0
     assert sympy.expand(to_sympy(printed, x)) != 0
     assert is_identity(fixed) and not is_identity(printed)
@@ -384,7 +384,7 @@ def test_lemma21_sign_patterns():
         assert gd.orthogonal_planes(*"abcdef", printed=True).evaluate(cfg) != 0
     cfg["f"] = rand_vec(rng, 4)
     assert gd.orthogonal_planes(*"abcdef").evaluate(cfg) != 0
-    assert gd.LEMMA21_SIGNS == tuple(tuple((-1) ** (i + j) for j in range(3)) for i in range(3))
+    assert gd.ORTHOGONAL_PLANES_SIGNS == tuple(tuple((-1) ** (i + j) for j in range(3)) for i in range(3))
 
 
 # --- compiled dictionary entries ----------------------------------------------------------------------------

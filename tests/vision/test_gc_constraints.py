@@ -169,18 +169,23 @@ def test_check15_photo_map_fundamental_exact():
     assert sympy.Matrix.hstack(Pm * M, Pm * up, Pm[:, 1]).det() == 0
 
 
-def test_check15_corollary3_and_fundamental_from_f():
+def test_check15_vertical_plane_parallelism_and_fundamental_from_f():
     s = mire_scene()
     P = s.cameras[1]
     F = gc.photo_map_fundamental(P)
     img = lambda i: P @ [*s.points[i], 1.0]  # noqa: E731
     face2 = np.array([0.0, 0, 1, 0])  # the vertical plane Z = 0
     u, v, w = np.cross(img(65), img(72)), np.cross(img(73), img(80)), np.cross(img(65), img(128))
-    assert abs(gc.corollary3(F, face2, u, v)) < 1e-12 * abs(gc.corollary3(F, face2, u, w))
+    assert abs(gc.vertical_plane_parallelism(F, face2, u, v)) < 1e-12 * abs(
+        gc.vertical_plane_parallelism(F, face2, u, w)
+    )
     # F = [P²]_× f: the rows in f reproduce the value of Cor. 3 and of (3.2)
     f = np.random.default_rng(3).normal(size=(3, 3))
     Ff = gc.fundamental_from_f(P[:, 1], f)
-    assert np.isclose(gc.corollary3_rows(P[:, 1], face2, u, v) @ f.ravel(), gc.corollary3(Ff, face2, u, v))
+    assert np.isclose(
+        gc.vertical_plane_parallelism_rows(P[:, 1], face2, u, v) @ f.ravel(),
+        gc.vertical_plane_parallelism(Ff, face2, u, v),
+    )
     mp, mc = img(70), gc.MAP_CAMERA @ [*s.points[70], 1.0]
     assert np.isclose(gc.map_match_rows(P[:, 1], mp, mc) @ f.ravel(), mp @ Ff @ mc)
     assert abs(mp @ F @ mc) < 1e-12 * np.linalg.norm(mp) * np.linalg.norm(F) * np.linalg.norm(mc)
@@ -241,22 +246,26 @@ def test_check17_chapter3_equations(structured):
     line = _lines(s, 0)
     face1 = [1.0, 0, 0, 0]
     row, col, other = line(1, 8), line(1, 57), line(1, 64)
-    assert abs(gc.eq34(A, face1, row, col, lam, mu1, mu3)) < 1e-12 * abs(
-        gc.eq34(A, face1, other, col, lam, mu1, mu3)
+    assert abs(gc.vertical_plane_orthogonality(A, face1, row, col, lam, mu1, mu3)) < 1e-12 * abs(
+        gc.vertical_plane_orthogonality(A, face1, other, col, lam, mu1, mu3)
     )
     ortho, oblique = line(1, 8), line(65, 72)  # rows at height 0 on the two faces: orthogonal horizontals
-    assert abs(gc.eq35(A, ortho, oblique, lam, mu1, mu3)) < 1e-12 * abs(
-        gc.eq35(A, ortho, line(65, 128), lam, mu1, mu3)
+    assert abs(gc.horizontal_plane_orthogonality(A, ortho, oblique, lam, mu1, mu3)) < 1e-12 * abs(
+        gc.horizontal_plane_orthogonality(A, ortho, line(65, 128), lam, mu1, mu3)
     )
     u, v = line(1, 66), line(9, 74)  # parallel horizontal lines
-    assert abs(gc.eq37(A, u, v, lam, mu1, mu3)) < 1e-12 * abs(gc.eq37(A, u, line(1, 74), lam, mu1, mu3))
+    assert abs(gc.horizontal_plane_parallelism(A, u, v, lam, mu1, mu3)) < 1e-12 * abs(
+        gc.horizontal_plane_parallelism(A, u, line(1, 74), lam, mu1, mu3)
+    )
     # the rows are the linear forms of the equations
     assert np.isclose(
-        gc.eq34_rows(A, face1, other) @ [lam, mu1, mu3],
-        gc.eq34(A, face1, other, col, lam, mu1, mu3) / (col @ (face1[2] * A[:, 0] - face1[0] * A[:, 2])),
+        gc.vertical_plane_orthogonality_rows(A, face1, other) @ [lam, mu1, mu3],
+        gc.vertical_plane_orthogonality(A, face1, other, col, lam, mu1, mu3)
+        / (col @ (face1[2] * A[:, 0] - face1[0] * A[:, 2])),
     )
     assert np.isclose(
-        gc.eq37_rows(A, u, line(1, 74)) @ [lam, mu1, mu3], gc.eq37(A, u, line(1, 74), lam, mu1, mu3)
+        gc.horizontal_plane_parallelism_rows(A, u, line(1, 74)) @ [lam, mu1, mu3],
+        gc.horizontal_plane_parallelism(A, u, line(1, 74), lam, mu1, mu3),
     )
 
 
@@ -265,21 +274,28 @@ def test_check17_chapter4_equations_and_the_46_erratum(structured):
     line = _lines(s, 1)
     face2 = [0.0, 0, 1, 0]
     row, other = line(65, 72), line(65, 128)
-    ref = abs(gc.eq44(B, face2, other, xB, lg[0], lg[2]))
-    assert abs(gc.eq44(B, face2, row, xB, lg[0], lg[2])) < 1e-12 * ref
+    ref = abs(gc.generic_vertical_plane_orthogonality(B, face2, other, xB, lg[0], lg[2]))
+    assert abs(gc.generic_vertical_plane_orthogonality(B, face2, row, xB, lg[0], lg[2])) < 1e-12 * ref
     assert np.isclose(
-        gc.eq44_rows(B, face2, other, xB) @ [1, lg[0], lg[2]], gc.eq44(B, face2, other, xB, lg[0], lg[2])
+        gc.generic_vertical_plane_orthogonality_rows(B, face2, other, xB) @ [1, lg[0], lg[2]],
+        gc.generic_vertical_plane_orthogonality(B, face2, other, xB, lg[0], lg[2]),
     )
     u, v = line(1, 8), line(65, 72)
-    assert abs(gc.eq45(B, u, v, xB, lg[0], lg[2])) < 1e-12 * abs(
-        gc.eq45(B, u, line(65, 128), xB, lg[0], lg[2])
+    assert abs(gc.generic_horizontal_plane_orthogonality(B, u, v, xB, lg[0], lg[2])) < 1e-12 * abs(
+        gc.generic_horizontal_plane_orthogonality(B, u, line(65, 128), xB, lg[0], lg[2])
     )
     u, v, w = line(1, 66), line(9, 74), line(1, 74)
-    fixed, printed = gc.eq46(B, u, v, xB, lg[0], lg[2]), gc.eq46(B, u, v, xB, lg[0], lg[2], printed=True)
-    scale = abs(gc.eq46(B, u, w, xB, lg[0], lg[2]))
+    fixed, printed = (
+        gc.generic_horizontal_plane_parallelism(B, u, v, xB, lg[0], lg[2]),
+        gc.generic_horizontal_plane_parallelism(B, u, v, xB, lg[0], lg[2], printed=True),
+    )
+    scale = abs(gc.generic_horizontal_plane_parallelism(B, u, w, xB, lg[0], lg[2]))
     assert abs(fixed) < 1e-12 * scale
     assert abs(printed) > 1e-3 * scale  # spec §12: the printed "+" does not vanish
-    assert np.isclose(gc.eq46_rows(B, u, w, xB) @ [1, lg[0], lg[2]], gc.eq46(B, u, w, xB, lg[0], lg[2]))
+    assert np.isclose(
+        gc.generic_horizontal_plane_parallelism_rows(B, u, w, xB) @ [1, lg[0], lg[2]],
+        gc.generic_horizontal_plane_parallelism(B, u, w, xB, lg[0], lg[2]),
+    )
 
 
 def test_check17_44_is_25_on_the_generic_camera_symbolically():
@@ -287,7 +303,7 @@ def test_check17_44_is_25_on_the_generic_camera_symbolically():
     # (2.5) = l_2 · (4.4) · ⟨v, π_1P³ − π_3P¹⟩ identically (Prop. 44 → Prop. 50)
     P = gc.symbolic_form("generic_matrix")[0]
     ortho, inputs = gc.symbolic_form("orthogonality")
-    eq44, inputs44 = gc.symbolic_form("eq44")
+    eq44, inputs44 = gc.symbolic_form("generic_vertical_plane_orthogonality")
     Psym, pi, u, v = (m for _, m in inputs)
     B, pi44, u44, x, l13 = (m for _, m in inputs44)
     r = sympy.Matrix(sympy.symbols("r1:4"))
@@ -328,7 +344,7 @@ def test_check18_fundamental_pq_orientation_and_rank_exact():
 
 def test_check18_det41_equals_the_bilinear_form_symbolically():
     P, Q = rat(3, 4), rat(3, 4)
-    exprs, inputs = gc.symbolic_form("bilinear_41")
+    exprs, inputs = gc.symbolic_form("match_bilinear_form")
     subs = {
         s: sympy.Rational(x.numerator, x.denominator)
         for (name, m), val in zip(inputs[:2], (P, Q), strict=True)
