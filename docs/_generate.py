@@ -22,7 +22,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SUBPACKAGES = ("kernels", "algebra", "polys", "vision", "proving", "rotations", "digital", "experiments",
-               "reproduce", "errors")  # fmt: skip
+               "reproduce", "errors", "numbers")  # fmt: skip
 
 
 def version():

@@ -2,8 +2,9 @@
 
 Richard 2011 Part I §1, Prop. 3 (spec §1: ``B = B_1 + … + B_k`` with commuting 2-blades ``B_i``,
 ``e^B = Π e^{B_i}``, eqs. 1.14–1.15) and ch. 2 §1 (spec §4: the rotation planes are the invariant subspaces).
-One algorithm for the three number types of :mod:`symnum.algebra` (DESIGN.md "three backends, one
-algorithm"): exact sympy, mpmath at the current ``mp.dps``, and float batches.
+One algorithm for the number types of :mod:`symnum.algebra` (DESIGN.md "three backends, one algorithm"):
+exact sympy, mpmath at the current ``mp.dps``, and float batches, through the number context of the
+coefficients (:mod:`symnum.numbers`, passed as ``ctx``).
 
 - :func:`bivector_split`: the operator ``T(x) = x ⌋ B`` is skew, ``−T²`` is symmetric with eigenvalues
   ``α_i²`` (each twice). The part of ``B`` on the eigenspace of ``α_c²`` is ``½ Σ_j e_j ∧ Π_c T(e_j)``, with
@@ -18,129 +19,39 @@ algorithm"): exact sympy, mpmath at the current ``mp.dps``, and float batches.
   orthonormal pairs of its eigenspace. ``log R = −½ · (that bivector)`` (``R = cos(θ/2) − P sin(θ/2)``, §0),
   and if ``exp`` of it is ``−R``, the largest half-angle ``α`` moves to ``α − π`` (the double cover).
 
-The eigenvalues are the one number-type primitive: exact roots of the characteristic polynomial (sympy,
-with multiplicities), ``mpmath.eigsy``, or batched ``numpy.linalg.eigh``. Numeric eigenvalues closer than
-``1e-8`` (float; ``10^{−dps/2}`` for mpmath) are treated as equal: the error is then ``O(gap)``, and
-``eps/gap`` otherwise, so near-equal angles are accurate to ~1e-8 in float. Principal branch: for angles
-``|θ_i| < π`` (``|α_i| < π/2`` for ``B = Σ α_i P̂_i``), ``rotor_log(rotor_exp(B)) = B``.
+The eigenvalues are the one number-type primitive (the context's ``eig``): exact roots of the
+characteristic polynomial (sympy, with multiplicities), ``mpmath.eigsy``, or batched ``numpy.linalg.eigh``.
+Numeric eigenvalues closer than ``1e-8`` (float; ``10^{−dps/2}`` for mpmath) are treated as equal: the
+error is then ``O(gap)``, and ``eps/gap`` otherwise, so near-equal angles are accurate to ~1e-8 in float.
+Principal branch: for angles ``|θ_i| < π`` (``|α_i| < π/2`` for ``B = Σ α_i P̂_i``),
+``rotor_log(rotor_exp(B)) = B``.
 """
 
 import math
 
-import mpmath
 import numpy as np
 import sympy
-from sympy.polys.matrices import DomainMatrix
 
 from symnum.algebra import Multivector
+from symnum.numbers import FLOAT, context_of
 
 
-# --- the number-type primitives ----------------------------------------------------------------------------
-class _Exact:
-    name = "exact"
-    sqrt, cos, sin, acos = map(staticmethod, (sympy.sqrt, sympy.cos, sympy.sin, sympy.acos))
-    pi = sympy.pi
-
-    @staticmethod
-    def is_zero(v):
-        return sympy.simplify(v) == 0
-
-    @staticmethod
-    def negative(v):
-        return float(sympy.N(v, 30)) < 0
-
-    @staticmethod
-    def size(v):
-        return float(sympy.N(v, 30))
-
-    @staticmethod
-    def tidy(mv):
-        return mv.map(lambda v: sympy.radsimp(sympy.simplify(v)) if isinstance(v, sympy.Basic) else v)
-
-    @staticmethod
-    def eigenvalues(op, n):
-        """Exact eigenvalues with multiplicities, largest first: roots of the characteristic polynomial."""
-
-        def tidy(v):
-            return sympy.radsimp(sympy.simplify(v))
-
-        m = sympy.Matrix(n, n, lambda i, j: tidy(op[j][i]))
-        # the characteristic polynomial over the field of the entries (e.g. QQ<sqrt(3)>), then its factors
-        dm = DomainMatrix.from_Matrix(m, extension=True)
-        t = sympy.Dummy("t")
-        poly = sympy.Poly(dm.charpoly(), t, domain=dm.domain)
-        out = {}
-        for factor, mult in poly.factor_list()[1]:
-            for root, k in sympy.roots(factor).items():
-                root = tidy(root)
-                out[root] = out.get(root, 0) + k * mult
-        if sum(out.values()) != n:
-            raise ValueError(f"could not find the eigenvalues of {m} in closed form")
-        return sorted(out.items(), key=lambda p: -float(sympy.N(p[0], 30)))
+# --- the number context -------------------------------------------------------------------------------
+def _context(mv):
+    """The number context of a multivector's coefficients (exact, mpmath or float)."""
+    ctx = context_of(mv.values)
+    # a float multivector may hold no float value (no blade left, or ints): its exact flag decides
+    return ctx if ctx.exact == mv.exact else FLOAT
 
 
-class _MP:
-    name = "mpmath"
-    sqrt, cos, sin, acos = map(staticmethod, (mpmath.sqrt, mpmath.cos, mpmath.sin, mpmath.acos))
-
-    @property
-    def pi(self):
-        return +mpmath.pi
-
-    @property
-    def tol(self):
-        return mpmath.mpf(10) ** (-(mpmath.mp.dps // 2))
-
-    def is_zero(self, v):
-        return abs(v) <= self.tol
-
-    @staticmethod
-    def negative(v):
-        return v < 0
-
-    @staticmethod
-    def size(v):
-        return v
-
-    @staticmethod
-    def tidy(mv):
-        return mv
-
-    def eigenvalues(self, op, n):
-        values, _ = mpmath.eigsy(mpmath.matrix([[op[j][i] for j in range(n)] for i in range(n)]))
-        return _clusters(sorted(values, reverse=True), self.tol)
+def _tidy(mv, ctx):
+    """Exact coefficients simplified (radicals in their simplest form); numeric ones as they are."""
+    return mv.map(ctx.tidy) if ctx.exact else mv
 
 
-class _Float:
-    name = "float"
-    sqrt, cos, sin, acos = map(staticmethod, (np.sqrt, np.cos, np.sin, np.arccos))
-    pi, tol = np.pi, 1e-8
-
-    def is_zero(self, v):
-        return bool(np.all(np.abs(v) <= self.tol))
-
-    @staticmethod
-    def tidy(mv):
-        return mv
-
-
-def _clusters(values, tol):
-    """Group a decreasing list into ``(mean, multiplicity)``: the mean of a cluster is accurate to eps."""
-    out, start = [], 0
-    for i in range(1, len(values) + 1):
-        if i == len(values) or abs(values[i - 1] - values[i]) > tol:
-            group = values[start:i]
-            out.append((sum(group) / len(group), len(group)))
-            start = i
-    return out
-
-
-def _backend(mv):
-    if mv.exact:
-        return _Exact()
-    if any(isinstance(v, mpmath.ctx_mp_python.mpnumeric) for v in mv.values):
-        return _MP()
-    return _Float()
+def _eigenvalues(op, n, ctx):
+    """``(value, multiplicity)`` of the symmetric operator given by its columns ``op``, largest first."""
+    return ctx.eig([[op[j][i] for j in range(n)] for i in range(n)])
 
 
 # --- helpers on vectors ---------------------------------------------------------------------------------
@@ -157,11 +68,11 @@ def _dot(u, v):
     return u.scalar_product(v)["e"]
 
 
-def _best(vectors, ops):
+def _best(vectors, ctx):
     """The vector of largest norm (numeric batches: per element)."""
     norms = [_dot(v, v) for v in vectors]
-    if ops.name != "float":
-        return vectors[max(range(len(vectors)), key=lambda i: ops.size(norms[i]))]
+    if ctx.name != "float":
+        return vectors[max(range(len(vectors)), key=lambda i: ctx.size(norms[i]))]
     alg = vectors[0].algebra
     stack = np.stack(np.broadcast_arrays(*[np.asarray(n, float) for n in norms]))
     pick = np.argmax(stack, axis=0)
@@ -219,43 +130,43 @@ def bivector_split(bivector):
     (True, (0,))
     """
     _check_bivector(bivector, "bivector_split")
-    ops = _backend(bivector)
+    ctx = _context(bivector)
     alg = bivector.algebra
 
     def square(b):
         return _columns(lambda x: -x.left_contraction(b).left_contraction(b), alg)
 
-    if ops.name != "float":
-        return _split(bivector, ops.eigenvalues(square(bivector), alg.n), ops)
-    zero_flag = lambda v: (bool(v[-1] <= _Float.tol),)  # noqa: E731 - a zero α must be zero in the whole group
-    return _batched(bivector, lambda b: np.stack(square(b), -1), zero_flag, lambda b, c: _split(b, c, ops))
+    if ctx.name != "float":
+        return _split(bivector, _eigenvalues(square(bivector), alg.n, ctx), ctx)
+    zero_flag = lambda v: (bool(v[-1] <= FLOAT.tol),)  # noqa: E731 - a zero α must be zero in the whole group
+    return _batched(bivector, lambda b: np.stack(square(b), -1), zero_flag, lambda b, c: _split(b, c, ctx))
 
 
-def _split(b, clusters, ops):
+def _split(b, clusters, ctx):
     """:func:`bivector_split` for known eigenvalues ``(α², multiplicity)`` of ``−T²`` (largest first)."""
     alg = b.algebra
     parts = []
     for c, (y, mult) in enumerate(clusters):
-        zero = ops.is_zero(y)
-        if zero and ops.name == "exact":
+        zero = ctx.is_zero(y)
+        if zero and ctx.exact:
             continue
         others = [yd for d, (yd, _) in enumerate(clusters) if d != c]
 
         def project(x, y=y, others=others, b=b):
             for yd in others:  # Lagrange projector onto the eigenspace of α_c² (a polynomial in T)
-                x = ops.tidy((x.left_contraction(b).left_contraction(b) + x * yd) * (1 / (yd - y)))
+                x = _tidy((x.left_contraction(b).left_contraction(b) + x * yd) * (1 / (yd - y)), ctx)
             return x
 
-        part = ops.tidy(_operator_bivector(lambda x, b=b: project(x.left_contraction(b)), alg))
+        part = _tidy(_operator_bivector(lambda x, b=b: project(x.left_contraction(b)), alg), ctx)
         # numeric α ≈ 0 (a tiny part, kept: dropping it would cost |α|) is not deflated
         for _ in range(0 if zero else mult // 2 - 1):  # isoclinic: one invariant plane at a time (Lemma 1)
-            u = _best([e.left_contraction(part) for e in _basis(alg)], ops)
-            plane = ops.tidy((u ^ u.left_contraction(part)) * (1 / _dot(u, u)))
+            u = _best([e.left_contraction(part) for e in _basis(alg)], ctx)
+            plane = _tidy((u ^ u.left_contraction(part)) * (1 / _dot(u, u)), ctx)
             parts.append(plane)
-            part = ops.tidy(part - plane)
+            part = _tidy(part - plane, ctx)
         parts.append(part)
     size = math.comb(alg.n, 2)
-    zero = alg.multivector(np.zeros(b.batch_shape + (size,)) if ops.name == "float" else [0] * size, grade=2)
+    zero = alg.multivector(np.zeros(b.batch_shape + (size,)) if ctx.name == "float" else [0] * size, grade=2)
     return (parts + [zero] * (alg.n // 2))[: alg.n // 2]
 
 
@@ -273,7 +184,7 @@ def _batched(mv, matrix_of, flags, core):
         flat_coeffs[:, alg.order_key(mask)] = np.broadcast_to(value, batch).reshape(-1)
     flat = alg.multivector(flat_coeffs)._nonzero()
     values = np.linalg.eigvalsh(np.asarray(matrix_of(flat), float).reshape(-1, alg.n, alg.n))[:, ::-1]
-    gaps = np.abs(np.diff(values, axis=-1)) > _Float.tol
+    gaps = np.abs(np.diff(values, axis=-1)) > FLOAT.tol
     groups = {}
     for i, row in enumerate(gaps):
         groups.setdefault((tuple(row), flags(values[i])), []).append(i)
@@ -319,22 +230,22 @@ def rotor_exp(bivector):
     Multivector(Algebra(4): 1/2 + 1/2*e12 + 1/2*e34 + 1/2*e1234)
     """
     _check_bivector(bivector, "rotor_exp")
-    ops = _backend(bivector)
+    ctx = _context(bivector)
     out = bivector.algebra.scalar(1)
     for part in bivector_split(bivector):
-        out = out * _exp_simple(part, ops)
-    return ops.tidy(out.expand() if out.exact else out)
+        out = out * _exp_simple(part, ctx)
+    return _tidy(out.expand() if out.exact else out, ctx)
 
 
-def _exp_simple(b, ops):
+def _exp_simple(b, ctx):
     alpha2 = -(b * b)["e"]
-    if ops.name == "float":
+    if ctx.name == "float":
         a = np.sqrt(np.maximum(alpha2, 0.0))
         return np.cos(a) + b * np.where(a == 0, 1.0, np.sin(a) / np.where(a == 0, 1.0, a))
-    if ops.is_zero(alpha2):
+    if ctx.is_zero(alpha2):
         return 1 + b
-    a = ops.sqrt(alpha2)
-    return ops.cos(a) + b * (ops.sin(a) / a)
+    a = ctx.sqrt(alpha2)
+    return ctx.cos(a) + b * (ctx.sin(a) / a)
 
 
 # --- logarithm ------------------------------------------------------------------------------------------
@@ -373,30 +284,30 @@ def rotor_log(rotor):
     alg = rotor.algebra
     if any(g % 2 for g in rotor._nonzero().grades):
         raise ValueError(f"rotor_log: a rotor is even, got grades {rotor.grades}")
-    ops = _backend(rotor)
+    ctx = _context(rotor)
     rev = rotor.reverse()
 
     def symmetric(x, r=rotor, rv=rev):
         return _half((r >> x) + (rv >> x))
 
-    if ops.name != "float":
-        clusters = ops.eigenvalues(_columns(symmetric, alg), alg.n)
-        return _fix_sign(rotor, _log(rotor, clusters, ops), ops)
-    core = lambda r, c: _fix_sign(r, _log(r, c, ops), ops)  # noqa: E731
-    ends = lambda v: (bool(v[0] >= 1 - _Float.tol), bool(v[-1] <= -1 + _Float.tol))  # noqa: E731
+    if ctx.name != "float":
+        clusters = _eigenvalues(_columns(symmetric, alg), alg.n, ctx)
+        return _fix_sign(rotor, _log(rotor, clusters, ctx), ctx)
+    core = lambda r, c: _fix_sign(r, _log(r, c, ctx), ctx)  # noqa: E731
+    ends = lambda v: (bool(v[0] >= 1 - FLOAT.tol), bool(v[-1] <= -1 + FLOAT.tol))  # noqa: E731
     matrix = lambda r: np.stack(_columns(lambda x: symmetric(x, r, r.reverse()), alg), -1)  # noqa: E731
     return _batched(rotor, matrix, ends, core)
 
 
-def _log(r, clusters, ops):
+def _log(r, clusters, ctx):
     """``log R`` for known eigenvalues ``(cos θ, multiplicity)`` of ``S`` (largest first)."""
     alg, rev = r.algebra, r.reverse()
     # S and K are linear: apply them through the images of the basis, computed (and simplified) once, so
     # exact expressions stay in the field of the entries
     basis = _basis(alg)
-    images = [(ops.tidy(r >> e), ops.tidy(rev >> e)) for e in basis]
-    sym_e = [ops.tidy(_half(a + b)) for a, b in images]
-    skew_e = [ops.tidy(_half(a - b)) for a, b in images]
+    images = [(_tidy(r >> e, ctx), _tidy(rev >> e, ctx)) for e in basis]
+    sym_e = [_tidy(_half(a + b), ctx) for a, b in images]
+    skew_e = [_tidy(_half(a - b), ctx) for a, b in images]
 
     def linear(columns, x):
         coeffs = [x[m] for m in (e.masks[0] for e in basis)]
@@ -410,56 +321,56 @@ def _log(r, clusters, ops):
 
     generator = alg.scalar(0)
     for c, (lam, mult) in enumerate(clusters):
-        if ops.is_zero(lam - 1) and ops.name == "exact":
+        if ctx.is_zero(lam - 1) and ctx.exact:
             continue  # numeric θ ≈ 0 is kept (θ/sin θ → 1; K vanishes on the fixed space)
         others = [ld for d, (ld, _) in enumerate(clusters) if d != c]
 
         def project(x, lam=lam, others=others):
             for ld in others:
-                x = ops.tidy((sym(x) - x * ld) * (1 / (lam - ld)))
+                x = _tidy((sym(x) - x * ld) * (1 / (lam - ld)), ctx)
             return x
 
-        if ops.is_zero(lam + 1):  # θ = π: K vanishes on the eigenspace, take orthonormal pairs of it
-            generator = generator + _pi_planes([project(e) for e in _basis(alg)], mult // 2, sym, skew, ops)
+        if ctx.is_zero(lam + 1):  # θ = π: K vanishes on the eigenspace, take orthonormal pairs of it
+            generator = generator + _pi_planes([project(e) for e in _basis(alg)], mult // 2, sym, skew, ctx)
             continue
-        factor = _theta_over_sin(lam, ops)
+        factor = _theta_over_sin(lam, ctx)
         generator = generator + _operator_bivector(lambda x, project=project: project(skew(x)), alg) * factor
     log = generator.grade(2) * (sympy.Rational(-1, 2) if generator.exact else -0.5)
-    return ops.tidy(log)
+    return _tidy(log, ctx)
 
 
-def _pi_planes(vectors, count, sym, skew, ops):
+def _pi_planes(vectors, count, sym, skew, ctx):
     """``Σ θ u∧v`` over ``count`` orthonormal pairs spanned by ``vectors`` (θ = π; numeric: atan2)."""
     alg = vectors[0].algebra
     chosen, total = [], alg.scalar(0)
     for _ in range(count):
-        u = _unit(_best(_rejected(vectors, chosen), ops), ops)
+        u = _unit(_best(_rejected(vectors, chosen), ctx), ctx)
         # near π (numeric) K u still gives the plane of u; at π exactly any orthonormal partner will do
         w = _rejected([skew(u)], chosen + [u])[0]
-        other = _unit(_best(_rejected(vectors, chosen + [u]), ops), ops)
+        other = _unit(_best(_rejected(vectors, chosen + [u]), ctx), ctx)
         nw = _dot(w, w)
-        if ops.name == "float":
+        if ctx.name == "float":
             strong = np.asarray(nw) > 1e-20
-            v = _unit(w * np.where(strong, 1.0, 0.0) + other * np.where(strong, 0.0, 1.0), ops)
+            v = _unit(w * np.where(strong, 1.0, 0.0) + other * np.where(strong, 0.0, 1.0), ctx)
         else:
-            v = other if ops.is_zero(nw) else _unit(w, ops)
+            v = other if ctx.is_zero(nw) else _unit(w, ctx)
         chosen += [u, v]
     for u, v in zip(chosen[0::2], chosen[1::2], strict=True):
-        if ops.name == "exact":
-            angle = ops.pi
+        if ctx.exact:
+            angle = ctx.pi
         else:  # near π in float/mpmath: the angle of this (invariant) plane from the data
             mu, mv = sym(u) + skew(u), sym(v) + skew(v)
-            angle = _atan2(_dot(v, mu) - _dot(u, mv), _dot(u, mu) + _dot(v, mv), ops)
+            angle = ctx.atan2(_dot(v, mu) - _dot(u, mv), _dot(u, mu) + _dot(v, mv))
         total = total + (u ^ v) * angle
     return total
 
 
-def _theta_over_sin(lam, ops):
+def _theta_over_sin(lam, ctx):
     """``θ / sin θ`` for ``cos θ = λ``; numeric ``λ ≈ 1`` takes the series ``1 + θ²/6``."""
-    if ops.name == "exact":
-        return ops.acos(lam) / ops.sqrt(1 - lam * lam)
-    if ops.name == "mpmath":
-        return ops.acos(lam) / ops.sqrt(1 - lam * lam) if 1 - lam > ops.tol else 1 + (1 - lam) / 3
+    if ctx.exact:
+        return ctx.acos(lam) / ctx.sqrt(1 - lam * lam)
+    if ctx.name == "mpmath":
+        return ctx.acos(lam) / ctx.sqrt(1 - lam * lam) if 1 - lam > ctx.tol else 1 + (1 - lam) / 3
     lam = np.minimum(lam, 1.0)
     small = 1 - lam < 1e-8
     safe = np.where(small, 0.5, lam)
@@ -472,39 +383,35 @@ def _rejected(vectors, basis):
     return [v - sum((w * _dot(v, w) for w in basis), alg.scalar(0)) for v in vectors]
 
 
-def _unit(u, ops):
+def _unit(u, ctx):
     n2 = _dot(u, u)
-    if ops.name == "float":
+    if ctx.name == "float":
         return u * (1 / np.sqrt(np.where(np.asarray(n2) > 0, n2, 1.0)))
-    return u * (1 / ops.sqrt(n2))
+    return u * (1 / ctx.sqrt(n2))
 
 
-def _atan2(y, x, ops):
-    return mpmath.atan2(y, x) if ops.name == "mpmath" else np.arctan2(y, x)
-
-
-def _fix_sign(r, log, ops):
+def _fix_sign(r, log, ctx):
     """``log`` or, when ``exp(log) = −R``, the same with the largest half-angle ``α`` moved to ``α − π``."""
     alg = r.algebra
-    if ops.name != "float" and not ops.is_zero(r["e"]):
+    if ctx.name != "float" and not ctx.is_zero(r["e"]):
         # every |θ| ≤ π, so exp(log) has a scalar part Π cos(θ_i/2) ≥ 0, > 0 here: the sign is that of ⟨R⟩_0
-        if not ops.negative(r["e"]):
+        if not ctx.negative(r["e"]):
             return log
     else:
         s = (r * rotor_exp(log).reverse())["e"]  # ±1
-        if ops.name != "float" and not ops.negative(s):
+        if ctx.name != "float" and not ctx.negative(s):
             return log
     largest = bivector_split(log)[0]
     alpha2 = -(largest * largest)["e"]
-    if ops.name == "float":
+    if ctx.name == "float":
         alpha = np.sqrt(np.maximum(alpha2, 0.0))
         unit = largest * (1 / np.where(alpha > 0, alpha, 1.0))
         flip = np.asarray(s) < 0
         e12 = alg.multivector({"e12": np.where(alpha > 0, 0.0, 1.0)})
         return log + (unit * -np.pi + e12 * np.pi) * np.where(flip, 1.0, 0.0)
-    if ops.is_zero(alpha2):
-        return log + alg.e12 * ops.pi
-    return ops.tidy(log - largest * (ops.pi / ops.sqrt(alpha2)))
+    if ctx.is_zero(alpha2):
+        return log + alg.e12 * ctx.pi
+    return _tidy(log - largest * (ctx.pi / ctx.sqrt(alpha2)), ctx)
 
 
 __all__ = ["bivector_split", "rotor_exp", "rotor_log"]
