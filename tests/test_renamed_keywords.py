@@ -89,3 +89,44 @@ def test_renamed_keywords_keeps_the_signature():
 
     assert list(inspect.signature(f).parameters) == ["x", "rng"]
     assert f.__doc__ == "Doc." and f(1, 2) == (1, 2)
+
+
+# ``deadline=`` became ``timeout=`` (seconds, or a deadline an outer call already started)
+
+
+def test_timeout_in_seconds_and_the_deadline_alias():
+    from symnum.polys import SolverBudgetError, systems
+    from symnum.polys.budget import Budget
+    from symnum.polys.groebner import groebner
+    from symnum.polys.ring import PolyRing
+
+    polys, gens = systems.katsura(3)
+    R = PolyRing(gens, "QQ", "grevlex")
+    F = R.from_sympy_list(polys)
+    with pytest.raises(SolverBudgetError, match="budget of 0.0 s"):
+        groebner(F, timeout=0)
+    with pytest.warns(DeprecationWarning, match=r"groebner\(deadline=\.\.\.\) is deprecated: use timeout="):
+        old = groebner(F, deadline=Budget(60.0))
+    assert old == groebner(F, timeout=60.0) == groebner(F)
+    with pytest.raises(ValueError, match="timeout must be a number of seconds >= 0 or None, got 'soon'"):
+        groebner(F, timeout="soon")
+
+
+def test_provers_take_timeout_seconds():
+    from symnum.proving import Deadline, Timeout, characteristic_set, prove_wu
+
+    x, y = sp.symbols("x y")
+    with pytest.raises(Timeout, match="time budget of 0.0 s spent"):
+        characteristic_set([x**2 - y, x * y - 1], [x, y], timeout=0.0)
+    with pytest.warns(DeprecationWarning, match=r"prove_wu\(deadline=\.\.\.\) is deprecated: use timeout="):
+        old = prove_wu(TRIANGLE, deadline=Deadline(60.0))
+    new = prove_wu(TRIANGLE, timeout=60.0)
+    assert (
+        (old.status, old.ndg, old.certificate)
+        == (new.status, new.ndg, new.certificate)
+        == ("proved",)
+        + (
+            new.ndg,
+            new.certificate,
+        )
+    )

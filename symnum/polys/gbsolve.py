@@ -40,37 +40,14 @@ import numpy as np
 import sympy as sp
 
 from symnum._compat import python_random, renamed_keywords
+from symnum._deadline import Deadline
 
 from . import _core
+from .budget import Budget  # noqa: F401 (gbsolve.Budget, where routes and callers take it)
 from .groebner import groebner
 from .ring import PolyRing
 
 PRIMES_IN_RANGE = 2.1e16  # ≈ π(2⁶²) − π(2⁶¹)
-
-
-class Budget:
-    """A time budget (CPU seconds of this process) checked in the Gröbner loop; raises SolverBudgetError.
-
-    Examples
-    --------
-    >>> Budget(None).check()
-    >>> Budget(0.0).expired
-    True
-    """
-
-    def __init__(self, seconds=None):
-        self.seconds = seconds
-        self.start = time.process_time()
-
-    @property
-    def expired(self):
-        return self.seconds is not None and time.process_time() - self.start >= self.seconds
-
-    def check(self):
-        if self.expired:
-            from .errors import SolverBudgetError
-
-            raise SolverBudgetError(f"the Gröbner basis did not finish within the budget of {self.seconds} s")
 
 
 class NotExact(ValueError):
@@ -241,7 +218,7 @@ def modular_dimension(t, n, primes=2, rng=None, budget=None):
             ring, polys = exact_ring(t, n, f"GF({p})")
         except ZeroDivisionError:  # a denominator divisible by p: that prime is bad, draw another
             continue
-        basis = groebner(polys, deadline=budget)
+        basis = groebner(polys, timeout=budget)
         seen.append((p, sorted(leading_monomials(basis))))
     if not seen:
         raise NotExact("every prime drawn divides a denominator")
@@ -309,7 +286,7 @@ def exact_basis_how(t, n, budget=None):
 
     ring, polys = exact_ring(t, n)
     try:
-        return ring, groebner(polys, deadline=_FirstTry(FIRST_TRY, budget)), "exact"
+        return ring, groebner(polys, timeout=_FirstTry(FIRST_TRY, budget)), "exact"
     except _FirstTry.Spent:
         pass
     arith = _arith(ring, budget)
@@ -321,7 +298,7 @@ def exact_basis_how(t, n, budget=None):
     lifted = modular_lift(ring, polys, t, n, budget)
     if lifted is not None:
         return (ring, *lifted)
-    return ring, groebner(polys, deadline=budget), "exact"
+    return ring, groebner(polys, timeout=budget), "exact"
 
 
 def _ratrec(a, m):
@@ -362,7 +339,7 @@ def modular_lift(ring, polys, t, n, budget=None, max_primes=16, rng=0):
             _, mod = exact_ring(t, n, f"GF({p})")
         except ZeroDivisionError:
             continue
-        basis = groebner(mod, deadline=budget)
+        basis = groebner(mod, timeout=budget)
         leads = tuple(leading_monomials(basis))
         if leads == ((0,) * n,):
             return None  # {1} modulo p: only the exact basis may say that the system has no root
@@ -421,23 +398,26 @@ def _reconstruct(group):
 FIRST_TRY = 2.0
 
 
-class _FirstTry:
+class _FirstTry(Deadline):
     """A deadline that stops the first attempt after `seconds` (and honours the caller's budget)."""
 
     class Spent(Exception):
         pass
 
+    error = Spent
+    # CPU seconds, read at every pair (1.3 µs a reading): the wall clock of a loaded machine cut
+    # katsura-7's first try short (load 6 on 2 cores), and readings far apart let one slow
+    # reduction after another carry reimer-5's first try to 95 s
+    clock = staticmethod(time.process_time)
+
     def __init__(self, seconds, budget=None):
-        # CPU seconds, read at every pair (1.3 µs a reading): the wall clock of a loaded machine cut
-        # katsura-7's first try short (load 6 on 2 cores), and readings far apart let one slow
-        # reduction after another carry reimer-5's first try to 95 s
-        self.start, self.seconds, self.budget = time.process_time(), seconds, budget
+        super().__init__(seconds)
+        self.budget = budget
 
     def check(self):
         if self.budget is not None:
             self.budget.check()
-        if time.process_time() - self.start >= self.seconds:
-            raise self.Spent
+        super().check()
 
 
 def decide(t, n, budget=None, what="the system", names=None):

@@ -34,6 +34,9 @@ import math
 import flint
 from flint.utils.flint_exceptions import DomainError
 
+from symnum._compat import renamed_keywords
+
+from .budget import budget_of
 from .ring import PolyElement, PolyRing, RingError, split_by_degree  # noqa: F401 (PolyRing: the doctests)
 
 __all__ = [
@@ -356,22 +359,25 @@ class TriangularSet:
                 seen.setdefault(str(f), f)
         return [self.ring._new(f) for f in seen.values()]
 
-    def remainder(self, f, strip=False, deadline=None):
+    @renamed_keywords(deadline="timeout")
+    def remainder(self, f, strip=False, timeout=None):
         """prem of `f` by the chain: successive pseudo-division by A_r, …, A_1 (Theorem 10, step 4).
 
         With ``strip=True`` the factors of each member's initial and the integer content are divided out
         of the intermediate remainders (non-zero under the NDG conditions: "remainder = 0" is unchanged).
         """
+        deadline = budget_of(timeout)
         if not isinstance(f, PolyElement) or f.ring != self.ring:
             f = self.ring(f)
         return self.ring._new(remainder_raw(f.raw, self.divisors, strip, deadline))
 
 
-def remainder(f, chain, strip=False, deadline=None):
+@renamed_keywords(deadline="timeout")
+def remainder(f, chain, strip=False, timeout=None):
     """prem of `f` by `chain` (a :class:`TriangularSet` or a list of polynomials), see
     :meth:`TriangularSet.remainder`."""
     chain = chain if isinstance(chain, TriangularSet) else TriangularSet(chain, f.ring)
-    return chain.remainder(f, strip, deadline)
+    return chain.remainder(f, strip, timeout)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -430,7 +436,8 @@ def _integer_primitive_q(p):
     return p * flint.fmpq(den, num)
 
 
-def characteristic_set(polys, deadline=None):
+@renamed_keywords(deadline="timeout")
+def characteristic_set(polys, timeout=None):
     """Ritt's CharSet loop (Theorem 10; erratum III Thm 10 proof: Σ_{i+1} = Σ_i ∪ ℛ_i, spec §12).
 
     Σ_1 = Σ; 𝒜_i = basic set of Σ_i; ℛ_i = the non-zero remainders (initial factors stripped, primitive)
@@ -444,6 +451,7 @@ def characteristic_set(polys, deadline=None):
     >>> characteristic_set([x2 * x1 - u, x1**2 - u, x2**2 - 1])
     [u**2 - u, x1**2 - u, x2*x1 - u]
     """
+    deadline = budget_of(timeout)
     ring = _same_ring(polys)
     n = ring.nvars
     sigma = [p.raw for p in polys if not p.is_zero()]
@@ -485,7 +493,8 @@ def factor_member(f):
     return [f.ring._new(g) for g, _ in factors if g.degrees()[i] > 0]
 
 
-def split(chain, deadline=None):
+@renamed_keywords(deadline="timeout")
+def split(chain, timeout=None):
     """Decompose a triangular set into components by factoring (Lemma 27, Thm 13, partial).
 
     Each member, after reduction by the earlier members of its component, is factored over
@@ -501,6 +510,7 @@ def split(chain, deadline=None):
     >>> split([x**2 - u**2, y**2 - x * y])
     [[x - u, y], [x - u, y - u], [x + u, y], [x + u, y + u]]
     """
+    deadline = budget_of(timeout)
     comps = [[]]
     for a in chain:
         new = []

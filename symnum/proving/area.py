@@ -61,6 +61,7 @@ of AB, with 4t² − 3 = 0): its invariants are eliminated, then the remainder b
 
 import flint
 
+from symnum._compat import renamed_keywords
 from symnum.polys.fraction import FracElement
 
 from .errors import DegenerateConstruction, NotSupported
@@ -195,13 +196,14 @@ def _substitute(backend, name, expr):
     return FracElement(backend.field, num, den)
 
 
-def eliminate(statement, deadline=None, index=0):
+@renamed_keywords(deadline="timeout")
+def eliminate(statement, timeout=None, index=0):
     """The conclusion (number `index`) after each elimination: ``[("conclusion", e0), (point, e1), ...]``.
 
     The expressions are SymPy expressions in symbols named ``[P,Q]``, ``<P,Q>`` (and ``t_X``) for
     reading; the elimination itself runs on the engine's fractions.
     """
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     backend, steps = _run(statement, lambda b, concl: _eliminate(b, concl[index], deadline))
     return [(name, backend.to_sympy(e)) for name, e in steps]
 
@@ -303,9 +305,10 @@ def _coordinate_text(num, den, width=TEXT_WIDTH):
     return f"<{len(num)}-term expression>"
 
 
-def prove_area(st, deadline=None):
+@renamed_keywords(deadline="timeout")
+def prove_area(st, timeout=None):
     """Area/vector method: eliminate constructed points in reverse order, readable steps."""
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     start = deadline  # its clock: CPU seconds in a worker (runner.prove)
     try:
         return _run(st, lambda backend, concl: _prove(st, backend, concl, deadline, start))[1]

@@ -306,9 +306,10 @@ class Span:
         return den, alpha
 
 
-def prove_binomial(st, deadline=None):
+@renamed_keywords(deadline="timeout")
+def prove_binomial(st, timeout=None):
     """Binomial bracket proof of a collinearity/concurrency (Prop. 53, Corollary 4)."""
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     try:
         names, col, mid = _facts(st)
         alive = _nonzero(st, names)

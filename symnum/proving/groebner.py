@@ -27,6 +27,7 @@ import math
 
 import sympy
 
+from symnum._compat import renamed_keywords
 from symnum.polys import triangular
 from symnum.polys.groebner import groebner, normal_form
 from symnum.polys.ring import PolyElement, PolyRing
@@ -96,7 +97,8 @@ def _product(R, polys):
     return s
 
 
-def rabinowitsch(hypotheses, conclusion, nondegenerate=(), gens=None, order="grevlex", deadline=None):
+@renamed_keywords(deadline="timeout")
+def rabinowitsch(hypotheses, conclusion, nondegenerate=(), gens=None, order="grevlex", timeout=None):
     """Theorem 8: is ``s·c`` in the radical of the hypotheses, i.e. ``1 ∈ ⟨H, 1 − z s c⟩``?
 
     `gens` are the variables (SymPy symbols or names; default: every symbol, sorted by name), the
@@ -110,6 +112,7 @@ def rabinowitsch(hypotheses, conclusion, nondegenerate=(), gens=None, order="gre
     >>> rabinowitsch([x**2], x)[0], rabinowitsch([x * y], x)[0], rabinowitsch([x * y], x, [y])[0]
     (True, False, True)
     """
+    deadline = None if timeout is None else Deadline.of(timeout)
     inputs = [*hypotheses, conclusion, *nondegenerate]
     if gens is None:
         gens = sorted(set().union(*(_symbols(p) for p in inputs)), key=str)
@@ -118,11 +121,12 @@ def rabinowitsch(hypotheses, conclusion, nondegenerate=(), gens=None, order="gre
     z = R.gens[-1]
     s = _product(R, nondegenerate)
     polys = [_into(R, h) for h in hypotheses] + [R.one - z * s * _into(R, conclusion)]
-    basis = GroebnerBasis(groebner(polys, deadline=deadline))
+    basis = GroebnerBasis(groebner(polys, timeout=deadline))
     return basis == [R.one], basis
 
 
-def elimination_ideal(polys, eliminate, keep, deadline=None):
+@renamed_keywords(deadline="timeout")
+def elimination_ideal(polys, eliminate, keep, timeout=None):
     """Theorem 9: generators of ⟨polys⟩ ∩ 𝕂[keep] (lex order, `eliminate` > `keep`).
 
     SymPy inputs give SymPy expressions (primitive integer polynomials, as ``sympy.groebner``), engine
@@ -135,8 +139,9 @@ def elimination_ideal(polys, eliminate, keep, deadline=None):
     >>> elimination_ideal([x - t**2, y - t], [t], [x, y])
     [x - y**2]
     """
+    deadline = None if timeout is None else Deadline.of(timeout)
     R = PolyRing([*eliminate, *keep], "QQ", "lex")
-    basis = groebner([_into(R, p) for p in polys], deadline=deadline)
+    basis = groebner([_into(R, p) for p in polys], timeout=deadline)
     banned = [R.index(v) for v in eliminate]
     kept = [g for g in basis if not any(g.degrees()[i] for i in banned)]
     return _like(polys, kept)
@@ -156,10 +161,11 @@ def _saturated_basis(chain, params, variables, saturate, deadline=None):
     polys = [_into(R, p) for p in chain]
     if saturate:
         polys.append(R.one - R.gens[0] * _product(R, saturate))
-    return R, GroebnerBasis(groebner(polys, deadline=deadline))
+    return R, GroebnerBasis(groebner(polys, timeout=deadline))
 
 
-def generic_ideal_member(chain, conclusion, params, variables, saturate=(), deadline=None):
+@renamed_keywords(deadline="timeout")
+def generic_ideal_member(chain, conclusion, params, variables, saturate=(), timeout=None):
     """Theorem 9 over 𝕂 = ℚ(u): is `conclusion` in ⟨chain, 1 − z·s⟩ ∩ ℚ(u)[x], s = Π `saturate`?
 
     The free parameters u are the field's transcendentals (generic position: a polynomial in u alone
@@ -178,6 +184,7 @@ def generic_ideal_member(chain, conclusion, params, variables, saturate=(), dead
     >>> generic_ideal_member(H, y, [u], [x, y])[0], generic_ideal_member(H, y, [u], [x, y], [x])[0]
     (False, True)
     """
+    deadline = None if timeout is None else Deadline.of(timeout)
     R, basis = _saturated_basis(chain, params, variables, saturate, deadline)
     return normal_form(_into(R, conclusion), basis, deadline).is_zero(), basis
 
@@ -201,7 +208,8 @@ def _basis_text(basis, width=400):
     return f"; basis: [{text}]" if len(text) <= width else ""
 
 
-def prove_groebner(st, deadline=None):
+@renamed_keywords(deadline="timeout")
+def prove_groebner(st, timeout=None):
     """Gröbner method: generic ideal membership over ℚ(u) (Thm 9), Rabinowitsch (Thm 8) for polynomials.
 
     Constructive statements: on each component of the triangular set, the conclusion must lie in the
@@ -210,7 +218,7 @@ def prove_groebner(st, deadline=None):
     conditions. Algebraic statements (and ``assume`` hypotheses): the Rabinowitsch test
     ``1 ∈ ⟨H, 1 − z·s·c⟩`` with the declared NDG polynomials s (:func:`rabinowitsch`).
     """
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     try:
         if st.is_algebraic:
             return _groebner_rabinowitsch(st, deadline)
@@ -267,7 +275,7 @@ def _groebner_rabinowitsch(st, deadline, problem=None):
     cert, trace = [], []
     for c in concl:
         deadline.check()
-        ok, basis = rabinowitsch(hyps, c, ndg, gens=order, deadline=deadline)
+        ok, basis = rabinowitsch(hyps, c, ndg, gens=order, timeout=deadline)
         trace.append(f"component 1: 1 ∈ ⟨H, 1 − z·s·c⟩ is {ok} ({len(basis)} basis elements)")
         if not ok:
             reason = "s·c ∉ √⟨H⟩: the conclusion fails on the non-degenerate part (Theorem 8)"

@@ -126,14 +126,15 @@ class WuProblem:
         return self.components is None and self.model is not None and self.model.quadratic
 
 
-def wu_problem(st, deadline=None):
+@renamed_keywords(deadline="timeout")
+def wu_problem(st, timeout=None):
     """The :class:`WuProblem` of a statement (the coordinate model is built once).
 
     Constructive statements: the triangular set in construction order. Algebraic statements and
     constructions with ``assume``: CharSet (Theorem 10) then splitting by factorisation; for algebraic
     statements the components on which a declared NDG polynomial reduces to 0 are dropped.
     """
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     if st.is_algebraic:
         order, ring, hyps, ndg, concl = algebraic_polynomials(st)
         p = WuProblem(order, ring, concl, [f"{label}: {q} ≠ 0" for label, q in st.nondegenerate])
@@ -164,7 +165,8 @@ def _components(p, deadline, split):
     return comps, len(comps) + len(dropped), ndg
 
 
-def wu_components(st, deadline=None, split=True):
+@renamed_keywords(deadline="timeout")
+def wu_components(st, timeout=None, split=True):
     """Order, non-degenerate components (triangular sets) and NDG text of a statement (III §1.1.2).
 
     Returns ``(order, components, ndg_text, conclusions, total)``: `order` the SymPy symbols (smallest
@@ -176,7 +178,7 @@ def wu_components(st, deadline=None, split=True):
     (Theorem 10) then splitting by factorisation; components on which a declared NDG polynomial
     reduces to 0 are dropped.
     """
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     p = wu_problem(st, deadline)
     comps, total, ndg = _components(p, deadline, split)
     return p.order, comps, ndg, p.conclusions, total
@@ -262,14 +264,15 @@ def _remainders(ring, concl, comps, deadline):
     return sets, [[s.remainder(c, True, deadline) for c in concl] for s in sets]
 
 
-def wu_remainders(st, deadline=None):
+@renamed_keywords(deadline="timeout")
+def wu_remainders(st, timeout=None):
     """Wu's final remainders of a statement (III §1.1.2): the conclusions by the whole triangular set,
     then — if some remainder is not 0 and a quadratic element can split — by each component.
 
     Each remainder has the initials' factors stripped (:meth:`TriangularSet.remainder`): exactly 0 on
     every component for a theorem Wu proves. Returns a :class:`WuRemainders`.
     """
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     p = wu_problem(st, deadline)
     # the whole triangular set first: prem = 0 there holds on every component, no splitting needed
     comps, total, ndg = _components(p, deadline, split=False)
@@ -280,9 +283,10 @@ def wu_remainders(st, deadline=None):
     return WuRemainders(p, comps, sets, rems, total, ndg)
 
 
-def prove_wu(st, deadline=None):
+@renamed_keywords(deadline="timeout")
+def prove_wu(st, timeout=None):
     """Wu's method: prem of the conclusion by each component; zero everywhere ⇒ proved."""
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     try:
         w = wu_remainders(st, deadline)
     except (DegenerateConstruction, NotSupported) as exc:
@@ -506,15 +510,15 @@ def random_instances(m, n=NUMERIC_INSTANCES, rng=0, noise=0.0, real_only=False):
     return coords, out[:, :k], out[:, k : 2 * k], out[:, 2 * k :]
 
 
-@renamed_keywords(seed="rng")
-def prove_numeric(st, deadline=None, n=NUMERIC_INSTANCES, rng=0, tol=1e-7):
+@renamed_keywords(seed="rng", deadline="timeout")
+def prove_numeric(st, timeout=None, n=NUMERIC_INSTANCES, rng=0, tol=1e-7):
     """Numeric check: the conclusion on `n` random instances through a compiled kernel.
 
     A counterexample (relative value above ``1e3·tol`` on most valid instances) gives ``disproved``;
     otherwise ``unknown`` (numerical evidence is not a proof) with the largest relative residual. ``rng``
     (a seed or a numpy Generator; ``seed=`` is its deprecated alias) draws the instances.
     """
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     try:
         m = coordinate_model(st)
         if m.assumptions:

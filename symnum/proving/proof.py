@@ -1,8 +1,8 @@
 """The result of a proving method: :class:`Proof`, and the cooperative :class:`Deadline`."""
 
-import time
 from dataclasses import asdict, dataclass, field
 
+from symnum._deadline import Deadline as _Deadline
 from symnum.errors import SymnumError
 
 STATUSES = ("proved", "disproved", "unknown", "timeout")
@@ -12,8 +12,12 @@ class Timeout(SymnumError):
     """Raised by :meth:`Deadline.check` when the time budget of a method is spent."""
 
 
-class Deadline:
-    """A cooperative time budget: long loops call :meth:`check` between sympy calls.
+class Deadline(_Deadline):
+    """A cooperative time budget: long loops call :meth:`check` between sympy calls; raises :class:`Timeout`.
+
+    Wall seconds by default; the worker of :func:`symnum.proving.prove` passes ``time.process_time`` (a
+    budget of CPU seconds, whatever the load). The provers' ``timeout=`` takes seconds or a running deadline
+    (:meth:`of`).
 
     Examples
     --------
@@ -23,21 +27,7 @@ class Deadline:
     True
     """
 
-    def __init__(self, seconds=None, clock=time.perf_counter):
-        self.clock = clock  # time.process_time in a worker: a budget of CPU seconds, whatever the load
-        self.start = clock()
-        self.seconds = seconds
-
-    @property
-    def expired(self):
-        return self.seconds is not None and self.clock() - self.start >= self.seconds
-
-    def check(self):
-        if self.expired:
-            raise Timeout(f"time budget of {self.seconds} s spent")
-
-    def elapsed(self):
-        return self.clock() - self.start
+    error = Timeout
 
 
 @dataclass

@@ -28,6 +28,7 @@ Examples
 
 import sympy
 
+from symnum._compat import renamed_keywords
 from symnum.polys import triangular
 from symnum.polys.ring import PolyElement, PolyRing, RingError, prem_raw
 
@@ -105,13 +106,15 @@ def is_ascending_chain(chain, order):
     return triangular.is_ascending_chain(to_ring(order, chain)[1])
 
 
-def remainder(p, chain, order, deadline=None, strip=False):
+@renamed_keywords(deadline="timeout")
+def remainder(p, chain, order, timeout=None, strip=False):
     """prem of `p` by the chain: successive pseudo-division by A_r, …, A_1 (Theorem 10, step 4).
 
     With ``strip=True`` factors of the initials (and the integer content) are divided out of the
     intermediate remainders (they are non-zero under the NDG conditions, so "remainder = 0" is
     unchanged).
     """
+    deadline = None if timeout is None else Deadline.of(timeout)
     _, polys = to_ring(order, [p, *chain])
     if len(polys) == 1:
         return polys[0].to_sympy()
@@ -123,9 +126,10 @@ def basic_set(polys, order):
     return [a.to_sympy() for a in triangular.basic_set(to_ring(order, polys)[1])]
 
 
-def characteristic_set(polys, order, deadline=None):
+@renamed_keywords(deadline="timeout")
+def characteristic_set(polys, order, timeout=None):
     """Ritt's CharSet loop (Theorem 10; erratum III Thm 10 proof: Σ_{i+1} = Σ_i ∪ ℛ_i, spec §12)."""
-    deadline = deadline or Deadline(None)
+    deadline = Deadline.of(timeout)
     chain = triangular.characteristic_set(to_ring(order, polys)[1], deadline)
     return [a.to_sympy() for a in chain]
 
@@ -135,7 +139,8 @@ def initials(chain, order):
     return [initial(a, order) for a in chain]
 
 
-def split(chain, order, deadline=None):
+@renamed_keywords(deadline="timeout")
+def split(chain, order, timeout=None):
     """Decompose a triangular set into components by factoring (Lemma 27, Thm 13, partial).
 
     Each element, after reduction by the earlier ones of its component, is factored over ℚ(u)[x]; the
@@ -150,10 +155,13 @@ def split(chain, order, deadline=None):
     >>> split([x**2 - u**2], [u, x])
     [[-u + x], [u + x]]
     """
+    deadline = None if timeout is None else Deadline.of(timeout)
     comps = triangular.split(to_ring(order, chain)[1], deadline)
     return [[a.to_sympy() for a in comp] for comp in comps]
 
 
-def prove_chain(conclusions, chain, order, deadline=None):
+@renamed_keywords(deadline="timeout")
+def prove_chain(conclusions, chain, order, timeout=None):
     """Remainders of each conclusion polynomial by `chain`; all zero means proved (III §1.1.2)."""
+    deadline = None if timeout is None else Deadline.of(timeout)
     return [remainder(c, chain, order, deadline, strip=True) for c in conclusions]

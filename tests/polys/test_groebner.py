@@ -270,7 +270,7 @@ def test_deadline_is_called_in_the_pair_loop():
     polys, gens = systems.katsura(5)
     R = PolyRing(gens, "QQ", "grevlex")
     with pytest.raises(TimeoutError, match="time is up"):
-        groebner(R.from_sympy_list(polys), deadline=Budget())
+        groebner(R.from_sympy_list(polys), timeout=Budget())
 
 
 def test_clear_errors():
