@@ -18,6 +18,7 @@ from symnum._sympy import as_sympy
 from symnum.errors import InputError
 
 from . import _core
+from .newton import newton
 from .resultants import macaulay_matrix
 
 
@@ -205,8 +206,7 @@ class SolverTemplate:
             ],
             axis=2,
         )
-        roots = self._polish(roots, values)
-        res = self._residuals(roots, values)
+        roots, res = self._polish(roots, values)
         res = np.where(finite[:, None], res, np.inf)
         return BatchSolutions(roots, res, np.isfinite(res) & (res <= self.tol), self.tol)
 
@@ -231,25 +231,45 @@ class SolverTemplate:
         return arr.reshape(1, -1) if arr.ndim == 1 else arr
 
     def _polish(self, roots, values):
-        p = values[:, None, :]  # the same parameters for each root of an instance
-        for _ in range(self.newton):
-            f, j = self.values(roots, p), self.jacobian(roots, p)
-            with np.errstate(all="ignore"):
-                try:
-                    step = np.linalg.solve(j, f[..., None])[..., 0]
-                except np.linalg.LinAlgError:
-                    step = (np.linalg.pinv(j) @ f[..., None])[..., 0]
-            roots = np.where(np.isfinite(step), roots - step, roots)
-        return roots
+        """`newton` steps x ← x − J⁻¹F from the eigenvector roots (Alg. 2's refinement) through
+        :func:`~symnum.polys.newton.newton`, and the residuals (:meth:`_scaled`) of the roots returned.
 
-    def _residuals(self, roots, values):
-        f = np.abs(self.values(roots, values[:, None, :]))
-        coeffs = np.abs(self.abs_coeffs(values))
+        ``keep="last"``: the steps are taken without looking and a root keeps its end point where the
+        residual there beats the start's (a step never makes a returned root worse). A non-finite component
+        of a step is not taken (that coordinate stays where it was).
+        """
+        p = values[:, None, :]  # the same parameters for each root of an instance
+        coeffs = np.abs(self.abs_coeffs(values))  # the residuals' scale: per instance, computed once
+
+        def evaluate(x):
+            f = self.values(x, p)
+            return self._scaled(np.abs(f), x, coeffs), f
+
+        def step(x, f):
+            j = self.jacobian(x, p)
+            try:
+                dx = np.linalg.solve(j, f[..., None])[..., 0]
+            except np.linalg.LinAlgError:
+                dx = (np.linalg.pinv(j) @ f[..., None])[..., 0]
+            return np.where(np.isfinite(dx), dx, 0.0)
+
+        out = newton(roots, step, evaluate, self.newton, keep="last")
+        return out.x, out.residual
+
+    def _scaled(self, f, roots, coeffs):
+        """The residuals max_i |f_i(x)| / Σ_t |c_t| ρ^{deg t}, ρ = max(1, |x|∞), of roots with |F| = `f` and
+        |coefficients| `coeffs`: each equation relative to its terms' size."""
         rho = np.maximum(1.0, np.abs(roots).max(axis=-1))
         start, scale = 0, []
         for degs in self._term_degrees:
+            # Σ_t |c_t| ρ^{deg t} as a polynomial in ρ: the |c_t| summed by degree, then Horner (a few
+            # (batch, roots) products instead of a (batch, roots, terms) power per evaluation)
             c = coeffs[:, start : start + len(degs)]
-            scale.append(np.einsum("bt,bkt->bk", c, rho[..., None] ** degs))
+            by_degree = np.stack([c[:, degs == d].sum(axis=1) for d in range(degs.max() + 1)], axis=1)
+            s = np.broadcast_to(by_degree[:, -1:], rho.shape)
+            for d in range(by_degree.shape[1] - 2, -1, -1):
+                s = s * rho + by_degree[:, d : d + 1]
+            scale.append(s)
             start += len(degs)
         with np.errstate(all="ignore"):
             return np.max(f / np.stack(scale, axis=-1), axis=-1)
