@@ -130,3 +130,16 @@ def test_provers_take_timeout_seconds():
             new.certificate,
         )
     )
+
+
+def test_solve_system_timeout_and_its_budget_alias():
+    from symnum import polys
+    from symnum.polys import systems
+
+    system, gens = systems.katsura(3)
+    with pytest.raises(polys.SolverBudgetError, match="zero-dimensional of degree 8"):
+        polys.solve_system(system, gens, method="groebner", timeout=0.0)
+    with pytest.warns(DeprecationWarning, match=r"solve_system\(budget=\.\.\.\) is deprecated: use timeout="):
+        old = polys.solve_system(system, gens, method="groebner", budget=60.0, rng=0)
+    new = polys.solve_system(system, gens, method="groebner", timeout=60.0, rng=0)
+    assert np.array_equal(old.roots, new.roots) and len(new) == 8

@@ -43,7 +43,7 @@ from symnum._compat import python_random, renamed_keywords
 from symnum._deadline import Deadline
 
 from . import _core
-from .budget import Budget  # noqa: F401 (gbsolve.Budget, where routes and callers take it)
+from .budget import Budget, budget_of  # noqa: F401 (gbsolve.Budget, where routes and callers take it)
 from .groebner import groebner
 from .ring import PolyRing
 
@@ -189,8 +189,8 @@ def random_prime(rng):
             return p
 
 
-@renamed_keywords(seed="rng")
-def modular_dimension(t, n, primes=2, rng=None, budget=None):
+@renamed_keywords(seed="rng", budget="timeout")
+def modular_dimension(t, n, primes=2, rng=None, timeout=None):
     """Hilbert dimension and degree of the ideal from Gröbner bases over `primes` random 𝔽ₚ.
 
     The primes are drawn from `rng` (a seed, a numpy Generator or None; an integer seeds Python's
@@ -210,6 +210,7 @@ def modular_dimension(t, n, primes=2, rng=None, budget=None):
     >>> info["dimension"], info["degree"], info["agree"]
     (0, 3, True)
     """
+    budget = budget_of(timeout)
     rng = python_random(rng)
     seen = []
     for _ in range(primes):
@@ -267,13 +268,16 @@ def modular_verdict(polys, gens, exc, primes=3):
     )
 
 
-def exact_basis(t, n, budget=None):
+@renamed_keywords(budget="timeout")
+def exact_basis(t, n, timeout=None):
     """The reduced grevlex Gröbner basis over ℚ of the term dicts, and its leading monomials."""
+    budget = budget_of(timeout)
     ring, basis, how = exact_basis_how(t, n, budget)
     return ring, basis, leading_monomials(basis)
 
 
-def exact_basis_how(t, n, budget=None):
+@renamed_keywords(budget="timeout")
+def exact_basis_how(t, n, timeout=None):
     """``(ring, basis, how)``: the reduced basis over ℚ, and how it was obtained.
 
     In order: this package's loop for :data:`FIRST_TRY` seconds; FLINT's Buchberger within its limits;
@@ -281,6 +285,7 @@ def exact_basis_how(t, n, budget=None):
     ideal contains the system's); this package's loop uncapped. ``how`` is ``"exact"``, or for the lift
     the statement of what is proven and what is probable.
     """
+    budget = budget_of(timeout)
     from .groebner import FLINT_LIMITS, _flint_buchberger, _reduced
     from .groebner_arith import _arith
 
@@ -313,8 +318,8 @@ def _ratrec(a, m):
     return Fraction(r1, s1)
 
 
-@renamed_keywords(seed="rng")
-def modular_lift(ring, polys, t, n, budget=None, max_primes=16, rng=0):
+@renamed_keywords(seed="rng", budget="timeout")
+def modular_lift(ring, polys, t, n, timeout=None, max_primes=16, rng=0):
     """The reduced basis over ℚ lifted from reduced bases over random 𝔽ₚ, or None.
 
     Coefficients are combined by Chinese remaindering over the primes whose bases have the leading
@@ -327,6 +332,7 @@ def modular_lift(ring, polys, t, n, budget=None, max_primes=16, rng=0):
     Returns ``(basis, how)`` or None when the lift did not stabilise or failed its checks. The primes are
     drawn from `rng` (as in :func:`modular_dimension`; ``seed=`` is its deprecated alias).
     """
+    budget = budget_of(timeout)
     from .groebner import is_groebner, normal_form
 
     rng = python_random(rng)
@@ -420,7 +426,8 @@ class _FirstTry(Deadline):
         super().check()
 
 
-def decide(t, n, budget=None, what="the system", names=None):
+@renamed_keywords(budget="timeout")
+def decide(t, n, timeout=None, what="the system", names=None):
     """Raise the exact error when the ideal is (1) or not zero-dimensional; return (ring, basis, leads).
 
     The claims rest on the reduced Gröbner basis over ℚ (exact), or on a basis lifted from primes
@@ -428,6 +435,7 @@ def decide(t, n, budget=None, what="the system", names=None):
     probable, as the message says. Raises InconsistentSystemError, PositiveDimensionalError (naming the
     dimension), SolverBudgetError when the budget ran out. Returns ``(ring, basis, leads, how)``.
     """
+    budget = budget_of(timeout)
     from .errors import InconsistentSystemError, PositiveDimensionalError
 
     ring, basis, how = exact_basis_how(t, n, budget)
@@ -491,7 +499,8 @@ class _Reducer:
         return {index[tuple(m[: self.n])]: Fraction(int(c), lam) for m, c in terms.items()}
 
 
-def multiplication_matrices(ring, basis, leads, budget=None):
+@renamed_keywords(budget="timeout")
+def multiplication_matrices(ring, basis, leads, timeout=None):
     """Exact M_{x_1}..M_{x_n} on the normal set of a zero-dimensional basis: per matrix a list of columns,
     each a dict {row: Fraction} of its nonzero entries.
 
@@ -499,6 +508,7 @@ def multiplication_matrices(ring, basis, leads, budget=None):
     column; the others are reduced by :class:`_Reducer` (checked against
     :func:`~symnum.polys.groebner.normal_form` in the tests).
     """
+    budget = budget_of(timeout)
     n = ring.nvars
     normal = normal_set(leads, n)
     index = {m: k for k, m in enumerate(normal)}
@@ -529,8 +539,12 @@ def _float_matrix(cols):
     return out
 
 
-def groebner_quotient(t, gens, budget=None):
+@renamed_keywords(budget="timeout")
+def groebner_quotient(t, gens, timeout=None):
     """The :class:`~symnum.polys.quotient.Quotient` of a zero-dimensional system by the Gröbner route.
+
+    `timeout` is CPU seconds (or a running :class:`~symnum.polys.budget.Budget`), as for every function of
+    this module that takes one; ``budget=`` is its deprecated alias.
 
     Raises
     ------
@@ -539,7 +553,7 @@ def groebner_quotient(t, gens, budget=None):
     NotExact
         A coefficient is complex.
     SolverBudgetError
-        The budget (seconds) ran out.
+        The `timeout` (CPU seconds) ran out.
 
     Examples
     --------
@@ -548,6 +562,7 @@ def groebner_quotient(t, gens, budget=None):
     >>> q.dimension, q.basis
     (4, [(0, 0), (0, 1), (1, 0), (1, 1)])
     """
+    budget = budget_of(timeout)
     from .quotient import Quotient
 
     gens = _core.as_gens(gens)

@@ -10,6 +10,8 @@ operators of :mod:`.quotient`; the exact ones, ``"groebner"`` by :mod:`.gbsolve`
 import numpy as np  # noqa: F401  (used by the doctests)
 import sympy as sp  # noqa: F401  (used by the doctests)
 
+from symnum._compat import renamed_keywords
+
 # Names defined here before the split into errors, evaluate, quotient, routes and solutions: still importable
 # from this module, where code written against it finds them.
 from .errors import (  # noqa: F401
@@ -39,6 +41,7 @@ from .solutions import CONVERGED, MAX_CONDITION, Solutions  # noqa: F401
 METHODS = ("auto", "macaulay", "nullspace", "groebner", "msolve")
 
 
+@renamed_keywords(budget="timeout")
 def solve_system(
     polys,
     gens,
@@ -50,7 +53,7 @@ def solve_system(
     tol=1e-10,
     linear_form=None,
     real=False,
-    budget=None,
+    timeout=None,
 ):
     """All roots of a zero-dimensional polynomial system (Bondyfalat 2000, Algs. 1 and 2).
 
@@ -80,8 +83,9 @@ def solve_system(
         Only the real roots, each in a box proven (Krawczyk test centred on the real axis) to hold exactly
         one root, which is real (:attr:`Solutions.boxes`); roots that are neither proven real nor proven
         non-real are kept, uncertified, with the reason.
-    budget : float, optional
-        CPU seconds for the Gröbner basis; SolverBudgetError when it runs out.
+    timeout : float, optional
+        CPU seconds for the Gröbner basis; SolverBudgetError when it runs out. ``budget=`` is its deprecated
+        alias.
 
     Returns
     -------
@@ -126,11 +130,11 @@ def solve_system(
     elif method == "auto" and dps is None and _wants_msolve(t, gens):
 
         def fallback(why):
-            return _solve_matrices(t, gens, "groebner", rng, polish, dps, tol, linear_form, budget, why)
+            return _solve_matrices(t, gens, "groebner", rng, polish, dps, tol, linear_form, timeout, why)
 
         out = _delegate(t, gens, polish, tol, fallback)
     else:
-        out = _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget)
+        out = _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, timeout)
     return out.real_roots() if real else out
 
 

@@ -324,10 +324,10 @@ def test_budget_exhausted_gives_the_modular_verdict_with_its_bound():
     with pytest.raises(
         polys.PositiveDimensionalError, match=r"dimension 1, decided over 3 random primes.*\(U"
     ):
-        polys.solve_system(system, gens, method="groebner", budget=0.0)
+        polys.solve_system(system, gens, method="groebner", timeout=0.0)
     system, gens = systems.katsura(3)
     with pytest.raises(polys.SolverBudgetError, match="zero-dimensional of degree 8"):
-        polys.solve_system(system, gens, method="groebner", budget=0.0)
+        polys.solve_system(system, gens, method="groebner", timeout=0.0)
 
 
 def test_modular_lift_is_the_exact_basis():
