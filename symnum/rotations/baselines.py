@@ -357,7 +357,8 @@ class InvariantSplit:
         ``‖R − M(rotor)‖_F`` for the input rotor built by :func:`symnum.algebra.matrix_to_rotor`, to tell
         the split's error from the rotor construction's.
     failed : ndarray of bool, shape ``batch``
-        Where clifford's code raises (``ValueError: multivector has no left-inverse``).
+        Where clifford's code raises (``ValueError: multivector has no left-inverse``); :attr:`mask` is its
+        negation, the house's validity word (True = the split ran).
     even_masks : ndarray
     """
 
@@ -369,6 +370,11 @@ class InvariantSplit:
     rotor_input_error: np.ndarray
     failed: np.ndarray
     even_masks: np.ndarray
+
+    @property
+    def mask(self):
+        """True where the split ran (``~failed``; DESIGN.md: ``mask`` in every batched result)."""
+        return ~self.failed
 
     def reconstruct(self):
         """``Π plane_rotation(u_i, v_i, θ_i)``, shape ``batch + (n, n)`` (NaN where the split failed)."""

@@ -5,6 +5,7 @@ second with ``mask`` True, in the same batch.
 """
 
 import numpy as np
+import pytest
 import sympy as sp
 
 from symnum import polys
@@ -99,3 +100,13 @@ def test_ga_redo_of_a_reflection_keeps_orthonormal_planes():
     w = d.planes.reshape(6, 6)
     assert np.abs(w @ w.T - np.eye(6)).max() <= 1e-13
     assert np.linalg.det(d.reconstruct()) > 0 and d.error >= 2 - 1e-12 and not d.mask
+
+
+def test_clifford_baseline_isoclinic_rotation_is_masked():
+    pytest.importorskip("clifford")  # the baseline needs it (symnum[baselines])
+    from symnum.rotations.baselines import invariant_split_rotation
+
+    r = np.stack([rotations_from_angles([0.4, 1.3], np.eye(4)), rotations_from_angles([0.7, 0.7], np.eye(4))])
+    split = invariant_split_rotation(r)  # the isoclinic one: clifford refuses the left inverse
+    assert split.mask.tolist() == [True, False] and np.array_equal(split.mask, ~split.failed)
+    assert split.error[0] < 1e-12
