@@ -11,17 +11,23 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from symnum import rotations
+from symnum import algebra, rotations
 from symnum._compat import deprecated_alias
-from symnum.algebra import dictionary
-from symnum.rotations import isoclinic
+from symnum.algebra import Algebra, dictionary
+from symnum.rotations import experiments, isoclinic
 from symnum.vision import gc_constraints as gc
 
 PAPERS = Path(__file__).resolve().parents[1] / "papers"
 RNG = np.random.default_rng(18)
 LINE, LINE2, PLANE, X = RNG.normal(size=3), RNG.normal(size=3), RNG.normal(size=4), RNG.normal(size=4)
 B = RNG.normal(size=(3, 4))
-NUMBERED = re.compile(r"^(eq\d+|corollary\d+|bilinear_\d+|property_\d+|lemma\d+|LEMMA\d+)")
+ROTATIONS = rotations.random_rotations(4, 3, RNG)
+DECOMPOSITION = rotations.decompose(ROTATIONS + 1e-3 * RNG.normal(size=ROTATIONS.shape), "schur")
+# two lines of the projective plane as pairs of points, for the meet
+LINES = tuple(
+    [Algebra(3).vector(v) for v in pair] for pair in (((1, 2, 0), (0, 1, 3)), ((2, 0, 1), (1, 1, 1)))
+)
+NUMBERED = re.compile(r"(^|_)(eq|corollary|bilinear_|property_|lemma|prop|criterion_|fig_)\d+", re.IGNORECASE)
 
 # (module, old name, new name, arguments): every documented thesis-numbered name.
 ALIASES = [
@@ -51,6 +57,11 @@ ALIASES = [
         (np.eye(4)[[0, 1]], np.eye(4)[[2, 3]], 0.8),
     ),
     (dictionary, "lemma8_identity", "collinearity_identity", tuple("abcef")),
+    (algebra, "meet_prop24_printed", "meet_printed", LINES),
+    (experiments, "criterion_1", "frobenius_error", (ROTATIONS, DECOMPOSITION)),
+    (experiments, "criterion_2", "mean_vector_error", (ROTATIONS, DECOMPOSITION, np.eye(4)[:, :2])),
+    # a sweep task draws from its rng: each call gets a fresh one with the same seed
+    (experiments, "fig_3_3_task", "ga_schur_task", lambda: (np.random.default_rng(3), 3, 4, 6, 5)),
 ]
 
 
@@ -67,15 +78,15 @@ def test_old_name_warns_naming_the_new_one_and_is_the_same_function(module, old,
     alias, function = getattr(module, old), getattr(module, new)
     assert alias.__wrapped__ is function
     with pytest.warns(DeprecationWarning, match=rf"^{old}\(\) is deprecated: use {new}\(\)$") as caught:
-        result = alias(*args)
+        result = alias(*(args() if callable(args) else args))
     assert caught[0].filename == __file__  # the warning points at the line to change
-    assert _same(result, function(*args))
+    assert _same(result, function(*(args() if callable(args) else args)))
 
 
 @pytest.mark.parametrize("module, old, new, args", ALIASES, ids=lambda v: v if isinstance(v, str) else "")
 def test_new_name_is_documented_and_the_old_one_is_not(module, old, new, args):
-    assert module is isoclinic or new in module.__all__  # isoclinic has no __all__: symnum.rotations has
-    assert old not in getattr(module, "__all__", ())
+    if hasattr(module, "__all__"):  # isoclinic and experiments have none (symnum.rotations lists the former)
+        assert new in module.__all__ and old not in module.__all__
 
 
 def test_symbolic_form_reads_the_old_keys_with_a_warning():
@@ -123,12 +134,12 @@ def test_papers_keep_the_thesis_numbers_and_the_docstrings_name_them(thesis, aut
             first_line = function.__doc__.strip().splitlines()[0]
             assert author in first_line and label in first_line, (label, first_line)
             assert not hasattr(function, "__wrapped__")
-    numbered = {name: f for name, f in vars(names).items() if NUMBERED.match(name)}
+    numbered = {name: f for name, f in vars(names).items() if NUMBERED.search(name)}
     assert set(names.THESIS_NAMES.values()) <= set(numbered.values())
-    assert all(f.__name__ != name and not NUMBERED.match(f.__name__) for name, f in numbered.items())
+    assert all(f.__name__ != name and not NUMBERED.search(f.__name__) for name, f in numbered.items())
 
 
 def test_no_public_name_is_a_thesis_number():
-    for module in (gc, rotations, dictionary):
-        assert not [name for name in module.__all__ if NUMBERED.match(name)], module.__name__
-    assert not [name for name in vars(dictionary) if NUMBERED.match(name) and name.isupper()]
+    for module in (gc, rotations, dictionary, algebra):
+        assert not [name for name in module.__all__ if NUMBERED.search(name)], module.__name__
+    assert not [name for name in vars(dictionary) if NUMBERED.search(name) and name.isupper()]

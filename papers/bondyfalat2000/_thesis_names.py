@@ -12,10 +12,11 @@ True
 'generic_horizontal_plane_parallelism'
 """
 
+from symnum.algebra import meet_printed
 from symnum.algebra.dictionary import collinearity_identity
 from symnum.vision import gc_constraints as gc
 
-# Part II ch. 3 (one photograph and its map) and ch. 4 (several photographs), and the dictionary of §1.2.
+# Part II ch. 3 (one photograph and its map), ch. 4 (several photographs), §1.1 (the meet), §1.2 (dictionary).
 corollary3 = gc.vertical_plane_parallelism
 corollary3_rows = gc.vertical_plane_parallelism_rows
 eq34 = gc.vertical_plane_orthogonality
@@ -30,6 +31,7 @@ eq45 = gc.generic_horizontal_plane_orthogonality
 eq46 = gc.generic_horizontal_plane_parallelism
 eq46_rows = gc.generic_horizontal_plane_parallelism_rows
 lemma8_identity = collinearity_identity
+meet_prop24_printed = meet_printed
 
 #: The thesis's label → the function that computes it (its docstring's first line names the label).
 THESIS_NAMES = {
@@ -42,4 +44,5 @@ THESIS_NAMES = {
     "(4.5)": eq45,
     "(4.6)": eq46,
     "Lemma 8": lemma8_identity,
+    "Prop. 24": meet_prop24_printed,
 }

@@ -11,8 +11,17 @@ Examples
 """
 
 from symnum.rotations import plane_rotation_isoclinic_factors
+from symnum.rotations.experiments import frobenius_error, ga_schur_task, mean_vector_error
 
 property_9 = plane_rotation_isoclinic_factors
+criterion_1 = frobenius_error  # ch. 3's error criteria
+criterion_2 = mean_vector_error
+fig_3_3_task = ga_schur_task  # a cell of the figure's sweep
 
 #: The thesis's label → the function that computes it (its docstring's first line names the label).
-THESIS_NAMES = {"Property 9": property_9}
+THESIS_NAMES = {
+    "Property 9": property_9,
+    "criterion 1": criterion_1,
+    "criterion 2": criterion_2,
+    "Fig. 3.3": fig_3_3_task,
+}

@@ -10,7 +10,7 @@ differences, and the trends (error growing with n; Schur better from n = 6) are 
 import numpy as np
 
 from symnum.reproduce import Repetitions, item
-from symnum.rotations.experiments import fig_3_3_task
+from symnum.rotations.experiments import ga_schur_task
 
 DIMENSIONS = list(range(2, 16))
 PRECISIONS = [4, 3, 2, 1]
@@ -19,7 +19,7 @@ PRECISIONS = [4, 3, 2, 1]
 def fig_3_3_frame(ctx):
     """The sweep: one task per (n, p) cell, each with its own seeded generator."""
     count = ctx.repeats(500, 60)
-    return ctx.sweep(fig_3_3_task, {"n": DIMENSIONS, "p": PRECISIONS, "count": [count], "vectors": [count]})
+    return ctx.sweep(ga_schur_task, {"n": DIMENSIONS, "p": PRECISIONS, "count": [count], "vectors": [count]})
 
 
 def tables(frame, values=("ga", "schur")):

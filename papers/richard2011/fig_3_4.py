@@ -5,7 +5,7 @@ the fitted slopes are positive (the error grows with n, linearly for p = 2..4)."
 import numpy as np
 
 from symnum.reproduce import item
-from symnum.rotations.experiments import fig_3_3_task
+from symnum.rotations.experiments import ga_schur_task
 
 DIMENSIONS = list(range(2, 16))
 PRECISIONS = [1, 2, 3, 4]
@@ -14,7 +14,7 @@ PRECISIONS = [1, 2, 3, 4]
 @item("richard2011:fig-3.4", kind="statistical", title="error against dimension, fitted lines (GA, Schur)")
 def compute(ctx):
     count = ctx.repeats(500, 60)
-    frame = ctx.sweep(fig_3_3_task, {"n": DIMENSIONS, "p": PRECISIONS, "count": [count], "vectors": [count]})
+    frame = ctx.sweep(ga_schur_task, {"n": DIMENSIONS, "p": PRECISIONS, "count": [count], "vectors": [count]})
     slopes = {}
     import matplotlib
 

@@ -121,7 +121,7 @@ def decomposition_checks():
 
 
 def six_d_checks(ctx):
-    from symnum.rotations.experiments import criterion_2, positive_unit_vectors
+    from symnum.rotations.experiments import mean_vector_error, positive_unit_vectors
 
     out = {}
     d4 = decompose(ex.example_4(), "schur")
@@ -134,7 +134,7 @@ def six_d_checks(ctx):
     for name, d in (("schur", ds), ("ga", dg)):
         out[f"6d_{name}_error_v"] = float(np.linalg.norm(ex.A6 @ ex.V6 - d.reconstruct() @ ex.V6))
         # criterion 2 per vector: the printed mean over 500 random vectors is held to our mean's band
-        per_vector = np.array([criterion_2(ex.A6, d, vectors[:, [k]]) for k in range(vectors.shape[1])])
+        per_vector = np.array([mean_vector_error(ex.A6, d, vectors[:, [k]]) for k in range(vectors.shape[1])])
         out[f"6d_{name}_mean_error"] = Repetitions(per_vector.ravel())
     return out
 

@@ -47,7 +47,8 @@ from .grassmann import (
     is_extensor,
     join,
     meet,
-    meet_prop24_printed,
+    meet_printed,
+    meet_prop24_printed,  # noqa: F401 (the deprecated alias of meet_printed stays importable)
     meet_shuffle,
     meet_split_b,
     plucker,
@@ -149,7 +150,7 @@ __all__ = [
     "shuffles",
     "meet_shuffle",
     "meet_split_b",
-    "meet_prop24_printed",
+    "meet_printed",
     "plucker",
     "plucker_relations",
     "is_extensor",

@@ -11,6 +11,8 @@ Points are vectors (1-extensors); a hyperplane with equation ``π`` (a covector)
 import itertools
 from functools import reduce
 
+from symnum._compat import deprecated_alias
+
 from .algebras import Algebra
 from .multivector import Multivector, _is_zero, _scalar_value
 
@@ -186,8 +188,10 @@ def meet_split_b(a_vectors, b_vectors):
     return _shuffle_sum(a_vectors, b_vectors, split_b=True, bracketed_first=False)
 
 
-def meet_prop24_printed(a_vectors, b_vectors):
-    """Prop. 24 as printed in the thesis (bracketed block first): ``(−1)^{(n−k)(k+h−n)}`` times the meet.
+def meet_printed(a_vectors, b_vectors):
+    """The meet as the thesis prints it, bracketed block first (Bondyfalat 2000, Prop. 24 as printed).
+
+    ``(−1)^{(n−k)(k+h−n)}`` times the meet.
 
     Kept only to document the erratum (spec §12, "II Prop. 24").
     """
@@ -296,3 +300,7 @@ def is_extensor(m, k=None, tol=1e-9):
     worst = np.max(np.abs(np.stack([np.broadcast_to(v, m.batch_shape) for v in values], -1)), axis=-1)
     result = worst <= tol * np.where(scale == 0, 1.0, scale)
     return bool(result) if result.ndim == 0 else result
+
+
+# The thesis-numbered name (issue 18, item 5), importable where it was documented, with a DeprecationWarning.
+meet_prop24_printed = deprecated_alias(meet_printed, "meet_prop24_printed")

@@ -6,6 +6,8 @@ Tasks are module-level functions ``task(rng, **params) -> dict`` so that
 
 import numpy as np
 
+from symnum._compat import deprecated_alias
+
 from .decompose import decompose
 from .generate import random_rotations
 
@@ -55,19 +57,21 @@ def positive_unit_vectors(n, count, rng):
     return g / np.linalg.norm(g, axis=0)
 
 
-def criterion_1(a, decomposition):
-    """Criterion 1: ``‖A_k − E_k‖_F`` with ``E_k`` the reconstructed rotation (spec §9.2)."""
+def frobenius_error(a, decomposition):
+    """``‖A_k − E_k‖_F``, ``E_k`` the reconstructed rotation (Richard 2011, criterion 1; spec §9.2)."""
     return np.linalg.norm(np.asarray(a) - decomposition.reconstruct(), axis=(-2, -1))
 
 
-def criterion_2(a, decomposition, vectors):
-    """Criterion 2 (the thesis's): mean over the columns ``v`` of ``‖A_k v − R v R^{-1}‖``, per rotation."""
+def mean_vector_error(a, decomposition, vectors):
+    """Mean over the columns ``v`` of ``‖A_k v − R v R^{-1}‖``, per rotation (Richard 2011, criterion 2)."""
     diff = (np.asarray(a) - decomposition.reconstruct()) @ vectors
     return np.linalg.norm(diff, axis=-2).mean(axis=-1)
 
 
-def fig_3_3_task(rng, n, p, count=500, vectors=500, beta=15.0, model="digit", angles=None):
-    """One cell of Fig. 3.3: mean criterion-2 error of Alg. 3 (GA) and Alg. 4 (Schur) on the same data.
+def ga_schur_task(rng, n, p, count=500, vectors=500, beta=15.0, model="digit", angles=None):
+    """Mean error of Alg. 3 (GA) and Alg. 4 (Schur) on the same noisy rotations (Richard 2011, Fig. 3.3).
+
+    One cell of Fig. 3.3, the error being criterion 2 (:func:`mean_vector_error`).
 
     ``count`` rotations (Haar by default, see :func:`random_rotations`), noise :func:`add_noise`, GA with
     ``β`` and ``tol(p)``, Schur with the robust atan2 angle rule; the same ``vectors`` unit vectors serve
@@ -78,15 +82,15 @@ def fig_3_3_task(rng, n, p, count=500, vectors=500, beta=15.0, model="digit", an
     v = positive_unit_vectors(n, vectors, rng)
     ga = decompose(b, "ga", beta, p, max_distance=np.inf)
     schur = decompose(b, "schur", max_distance=np.inf)
-    ga_errors, schur_errors = criterion_2(a, ga, v), criterion_2(a, schur, v)
+    ga_errors, schur_errors = mean_vector_error(a, ga, v), mean_vector_error(a, schur, v)
     return {
         "ga": float(ga_errors.mean()),
         "schur": float(schur_errors.mean()),
         # the spread over the rotations: a confidence band for the mean (symnum reproduce)
         "ga_std": float(ga_errors.std(ddof=1)),
         "schur_std": float(schur_errors.std(ddof=1)),
-        "ga_frobenius": float(criterion_1(a, ga).mean()),
-        "schur_frobenius": float(criterion_1(a, schur).mean()),
+        "ga_frobenius": float(frobenius_error(a, ga).mean()),
+        "schur_frobenius": float(frobenius_error(a, schur).mean()),
     }
 
 
@@ -101,7 +105,7 @@ def beta_task(rng, n, p, betas, count=500, vectors=500, model="digit", angles="u
     v = positive_unit_vectors(n, vectors, rng)
     out = {}
     for beta in betas:
-        errors = criterion_2(a, decompose(b, "ga", beta, p, max_distance=np.inf), v)
+        errors = mean_vector_error(a, decompose(b, "ga", beta, p, max_distance=np.inf), v)
         out[f"beta_{beta:g}"] = float(errors.mean())
         out[f"beta_{beta:g}_std"] = float(errors.std(ddof=1))  # spread over the rotations
     return out
@@ -127,3 +131,9 @@ def beta_cell_task(rng, cell, betas, count=500, vectors=500):
     """:func:`beta_task` for one ``cell = (n, p)``: the figure panels are not a full grid."""
     n, p = cell
     return beta_task(rng, n, p, list(betas), count=count, vectors=vectors)
+
+
+# The thesis-numbered names (issue 18, item 5), importable where they were documented, with a warning.
+criterion_1 = deprecated_alias(frobenius_error, "criterion_1")
+criterion_2 = deprecated_alias(mean_vector_error, "criterion_2")
+fig_3_3_task = deprecated_alias(ga_schur_task, "fig_3_3_task")

@@ -14,7 +14,7 @@ from symnum.algebra import (
     bracket,
     cap,
     is_extensor,
-    meet_prop24_printed,
+    meet_printed,
     meet_shuffle,
     meet_split_b,
     plucker_relations,
@@ -56,7 +56,7 @@ def test_printed_prop24_differs_by_the_stated_sign(n, k, h):
     alg, rng = Algebra(n), random.Random(7 + 100 * n + 10 * k + h)
     a, b = vectors(alg, rng, k), vectors(alg, rng, h)
     sign = (-1) ** ((n - k) * (k + h - n))
-    printed, reference = meet_prop24_printed(a, b), meet_shuffle(a, b)
+    printed, reference = meet_printed(a, b), meet_shuffle(a, b)
     assert printed == sign * reference
     assert (printed == reference) == (sign == 1)
 

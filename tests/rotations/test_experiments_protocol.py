@@ -4,7 +4,7 @@ its seed, and the adversarial kinds are the documented ones."""
 
 import numpy as np
 
-from symnum.rotations.experiments import add_noise, criterion_1, criterion_2, fig_3_3_task
+from symnum.rotations.experiments import add_noise, frobenius_error, ga_schur_task, mean_vector_error
 from symnum.rotations.generate import adversarial_rotations
 
 
@@ -23,8 +23,8 @@ def test_criteria_1_and_2_are_per_rotation():
     a = rng.standard_normal((5, 4, 4))
     e = a + rng.standard_normal((5, 4, 4)) * np.arange(1, 6)[:, None, None]
     vectors = rng.standard_normal((4, 7))
-    c1 = criterion_1(a, _Reconstructed(e))
-    c2 = criterion_2(a, _Reconstructed(e), vectors)
+    c1 = frobenius_error(a, _Reconstructed(e))
+    c2 = mean_vector_error(a, _Reconstructed(e), vectors)
     assert c1.shape == c2.shape == (5,)
     for k in range(5):
         assert np.isclose(c1[k], np.linalg.norm(a[k] - e[k]))
@@ -39,9 +39,9 @@ def test_uniform_noise_is_centred_and_bounded_by_the_step():
 
 
 def test_a_fig_3_3_cell_is_a_function_of_its_seed():
-    one = fig_3_3_task(np.random.default_rng(5), 4, 2, count=20, vectors=10)
-    two = fig_3_3_task(np.random.default_rng(5), 4, 2, count=20, vectors=10)
-    other = fig_3_3_task(np.random.default_rng(6), 4, 2, count=20, vectors=10)
+    one = ga_schur_task(np.random.default_rng(5), 4, 2, count=20, vectors=10)
+    two = ga_schur_task(np.random.default_rng(5), 4, 2, count=20, vectors=10)
+    other = ga_schur_task(np.random.default_rng(6), 4, 2, count=20, vectors=10)
     assert one == two and one != other
 
 

@@ -23,7 +23,7 @@ from symnum.rotations import examples as ex
 from symnum.rotations.baselines import aragon, perwass
 from symnum.rotations.bisector import angular_length
 from symnum.rotations.decompose import bivector_coefficients
-from symnum.rotations.experiments import beta_task, fig_3_3_task
+from symnum.rotations.experiments import beta_task, ga_schur_task
 
 
 def aligned_angle(d, i, target):
@@ -190,9 +190,9 @@ def test_check_16_mgs_angular_length():
 
 def test_check_17_statistical_ga_error_and_trends():
     rng = np.random.default_rng(0)
-    cell = fig_3_3_task(rng, 2, 3, count=200, vectors=200)
+    cell = ga_schur_task(rng, 2, 3, count=200, vectors=200)
     assert 0.002 <= cell["ga"] <= 0.006
-    errors = [fig_3_3_task(np.random.default_rng(n), n, 3, count=100, vectors=100)["ga"] for n in (2, 4, 8)]
+    errors = [ga_schur_task(np.random.default_rng(n), n, 3, count=100, vectors=100)["ga"] for n in (2, 4, 8)]
     assert errors[0] < errors[1] < errors[2]
     betas = [0, 2, 5, 10, 15, 30, 50]
     sweep = beta_task(np.random.default_rng(1), 4, 3, betas, count=300, vectors=100)  # uniform angles

@@ -303,7 +303,7 @@ def test_check17_44_is_25_on_the_generic_camera_symbolically():
     # (2.5) = l_2 · (4.4) · ⟨v, π_1P³ − π_3P¹⟩ identically (Prop. 44 → Prop. 50)
     P = gc.symbolic_form("generic_matrix")[0]
     ortho, inputs = gc.symbolic_form("orthogonality")
-    eq44, inputs44 = gc.symbolic_form("generic_vertical_plane_orthogonality")
+    generic_vertical, inputs44 = gc.symbolic_form("generic_vertical_plane_orthogonality")
     Psym, pi, u, v = (m for _, m in inputs)
     B, pi44, u44, x, l13 = (m for _, m in inputs44)
     r = sympy.Matrix(sympy.symbols("r1:4"))
@@ -314,7 +314,7 @@ def test_check17_44_is_25_on_the_generic_camera_symbolically():
     factor = (v_vertical.T * (pi[0] * P[:, 2] - pi[2] * P[:, 0]))[0]
     rhs = (
         l_sym[1]
-        * eq44.xreplace(
+        * generic_vertical.xreplace(
             {
                 **dict(zip(pi44, pi, strict=True)),
                 **dict(zip(u44, u, strict=True)),
