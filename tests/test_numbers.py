@@ -115,3 +115,36 @@ def test_elementary_functions_agree():
             assert abs(getattr(MPMATH, fn)(MPMATH.convert(sympy.Rational(1, 3))) - sympy.N(exact, 40)) < 1e-28
     assert float(EXACT.atan2(1, -1)) == FLOAT.atan2(1, -1) == pytest.approx(3 * np.pi / 4, rel=1e-15)
     assert float(EXACT.pi) == FLOAT.pi and abs(MPMATH.pi - mpmath.pi) == 0
+
+
+def test_polys_take_a_context_or_its_name():
+    from symnum.polys import _core, macaulay_matrix
+
+    x, y = sympy.symbols("x y")
+    for ctx in (EXACT, SYMBOLIC, FLOAT, MPMATH):
+        for size in (10, 400, 401, 5000):
+            assert _core.default_format(ctx, size) == _core.default_format(ctx.name, size)
+        assert (
+            sympy.expand(
+                _core.random_linear_form([x, y], 5, ctx) - _core.random_linear_form([x, y], 5, ctx.name)
+            )
+            == 0
+        )
+    system = [x**2 + y**2 - 5, x * y - 2]
+    mp_system = [
+        {(2, 0): mpmath.mpf(1), (0, 2): 1, (0, 0): -5},
+        {(1, 1): 1, (0, 0): -2},
+    ]  # dicts: kept as given
+    kinds = {
+        "exact": macaulay_matrix(system, [x, y], f0=x + 2 * y).kind,
+        "float": macaulay_matrix([x**2 + y**2 - 5.0, x * y - 2], [x, y], f0=x + 2 * y).kind,
+        "mpmath": macaulay_matrix(mp_system, [x, y], f0=x + 2 * y).kind,
+    }
+    assert all(name == kind for name, kind in kinds.items())
+    t = _core.terms(system, [x, y])
+    assert _core.number_context(t) is EXACT and _core.kind_of(t) == "exact"
+    assert (
+        _core.to_number(sympy.Rational(1, 8), FLOAT)
+        == _core.to_number(sympy.Rational(1, 8), "float")
+        == 0.125
+    )

@@ -1,10 +1,10 @@
 """Layer 0 of ``symnum.polys``: polynomials as ``{exponent tuple: coefficient}`` dicts, monomial sets, and the
-coefficient number system (exact rationals, float64 or mpmath) that every algorithm above takes its numbers
-from.
+number context of their coefficients (:mod:`symnum.numbers`: exact rationals, symbolic, float64 or mpmath)
+that every algorithm above takes its numbers from.
 
-One algorithm, three number systems (DESIGN.md): the matrix builders place coefficients without doing
-arithmetic on them; only the final assembly (:func:`assemble`) and the linear algebra (``_linalg``) look at
-the number type.
+One algorithm, several number systems (DESIGN.md): the matrix builders place coefficients without doing
+arithmetic on them; only the final assembly (:func:`assemble`, converting through the context) and the
+linear algebra (``_linalg``, the context of the matrix type) look at the number type.
 """
 
 import functools
@@ -15,8 +15,7 @@ import numpy as np
 import sympy as sp
 
 from symnum._sympy import as_sympy
-
-KINDS = ("exact", "float", "mpmath")
+from symnum.numbers import FLOAT, MPMATH, SYMBOLIC, context, context_of
 
 
 def as_gens(gens):
@@ -111,17 +110,22 @@ def _symbolic_terms(polys, gens, params):
     return out
 
 
+def number_context(polys_terms):
+    """The number context of the coefficients of term dicts (:func:`symnum.numbers.context_of`): ``EXACT``
+    when every coefficient is rational, ``SYMBOLIC`` when one is an expression in parameters, ``MPMATH``
+    when one is an mpmath number, else ``FLOAT``.
+
+    Examples
+    --------
+    >>> number_context([{(1,): sp.Rational(1, 2)}]), number_context([{(1,): 0.5, (0,): 1}])
+    (EXACT, FLOAT)
+    """
+    return context_of(c for t in polys_terms for c in t.values())
+
+
 def kind_of(polys_terms):
-    """``"exact"`` when every coefficient is rational, ``"mpmath"`` when one is an mpmath number,
-    ``"symbolic"`` when one is an expression in parameters, else float."""
-    values = [c for t in polys_terms for c in t.values()]
-    if any(isinstance(c, sp.Basic) and c.free_symbols for c in values):
-        return "symbolic"
-    if any(isinstance(c, (mpmath.mpf, mpmath.mpc)) for c in values):
-        return "mpmath"
-    if all(isinstance(c, sp.Rational) for c in values):
-        return "exact"
-    return "float"
+    """The name of :func:`number_context` (``"exact"``, ``"symbolic"``, ``"float"`` or ``"mpmath"``)."""
+    return number_context(polys_terms).name
 
 
 def degree(t):
@@ -169,18 +173,8 @@ def add_exp(a, b):
 
 
 def to_number(c, kind):
-    """Coefficient `c` as a number of `kind`."""
-    if kind == "exact":
-        return c
-    if kind == "mpmath":
-        if isinstance(c, sp.Rational):
-            return mpmath.mpf(int(c.p)) / int(c.q)
-        return mpmath.mpmathify(c)
-    if isinstance(c, sp.Rational):
-        return float(c)
-    if isinstance(c, (mpmath.mpf, mpmath.mpc)):
-        return complex(c) if isinstance(c, mpmath.mpc) else float(c)
-    return c
+    """Coefficient `c` as a number of `kind` (a context or its name): ``context(kind).convert(c)``."""
+    return context(kind).convert(c)
 
 
 def to_sympy(c):
@@ -196,7 +190,7 @@ def to_sympy(c):
     return sp.Float(c)
 
 
-def assemble(triplets, shape, kind, fmt):
+def assemble(triplets, shape, fmt):
     """Matrix from ``(row, col, value)`` triplets (duplicates add up).
 
     `fmt` is ``"sympy"`` (exact sympy Matrix), ``"dense"`` (numpy), ``"sparse"`` (scipy CSR) or ``"mpmath"``.
@@ -207,11 +201,11 @@ def assemble(triplets, shape, kind, fmt):
             entries[i, j] = entries.get((i, j), 0) + v
         return sp.Matrix(sp.SparseMatrix(shape[0], shape[1], entries))
     if fmt == "mpmath":
-        out = mpmath.zeros(*shape)
+        out = MPMATH.zeros(*shape)
         for i, j, v in triplets:
-            out[i, j] += to_number(v, "mpmath")
+            out[i, j] += MPMATH.convert(v)
         return out
-    values = [to_number(v, "float") for _, _, v in triplets]
+    values = [FLOAT.convert(v) for _, _, v in triplets]
     dtype = complex if any(isinstance(v, complex) for v in values) else float
     rows = np.fromiter((t[0] for t in triplets), dtype=np.int64, count=len(triplets))
     cols = np.fromiter((t[1] for t in triplets), dtype=np.int64, count=len(triplets))
@@ -231,7 +225,7 @@ def _float_matrix(rows, cols, data, shape, fmt):
     raise ValueError(f"format must be 'sympy', 'dense', 'sparse' or 'mpmath', got {fmt!r}")
 
 
-def multiples(t, cols, rows, kind, fmt):
+def multiples(t, cols, rows, fmt):
     """The matrix whose column j = (i, α) holds the coefficients of x^α f_i on the monomials `rows`.
 
     `t` are term dicts; every x^α m, m a term of f_i, must be in `rows`. Exact and mpmath matrices go
@@ -241,13 +235,13 @@ def multiples(t, cols, rows, kind, fmt):
     Examples
     --------
     >>> rows = monomials(1, 2)
-    >>> multiples([{(1,): 1, (0,): -2}], [(0, (0,)), (0, (1,))], rows, "exact", "dense").tolist()
+    >>> multiples([{(1,): 1, (0,): -2}], [(0, (0,)), (0, (1,))], rows, "dense").tolist()
     [[-2.0, 0.0], [1.0, -2.0], [0.0, 1.0]]
     """
     if fmt in ("sympy", "mpmath"):
         index = {m: k for k, m in enumerate(rows)}
         triplets = [(index[add_exp(m, a)], j, c) for j, (i, a) in enumerate(cols) for m, c in t[i].items()]
-        return assemble(triplets, (len(rows), len(cols)), kind, fmt)
+        return assemble(triplets, (len(rows), len(cols)), fmt)
     n = len(rows[0]) if rows else 0
     radix = max((max(r) for r in rows), default=0) + 1
     weights = radix ** np.arange(n, dtype=np.int64)
@@ -260,7 +254,7 @@ def multiples(t, cols, rows, kind, fmt):
             continue
         alphas = np.array([cols[j][1] for j in js], dtype=np.int64).reshape(-1, n)
         exps = np.array(list(p), dtype=np.int64).reshape(-1, n)
-        values = np.array([to_number(c, "float") for c in p.values()])
+        values = np.array([FLOAT.convert(c) for c in p.values()])
         wanted = ((alphas[:, None, :] + exps[None, :, :]) @ weights).ravel()
         pos = sorter[np.searchsorted(keys, wanted, sorter=sorter)]
         if not np.array_equal(keys[pos], wanted):
@@ -276,23 +270,26 @@ def multiples(t, cols, rows, kind, fmt):
 
 
 def default_format(kind, size):
-    """The format ``"auto"`` picks: exact matrices stay exact while small, large float ones go sparse."""
-    if kind == "symbolic" or (kind == "exact" and size <= 400):
+    """The format ``"auto"`` picks for coefficients of `kind` (a context or its name): exact matrices stay
+    exact while small, large float ones go sparse."""
+    ctx = context(kind)
+    if ctx is SYMBOLIC or (ctx.exact and size <= 400):
         return "sympy"
-    if kind == "mpmath":
+    if ctx is MPMATH:
         return "mpmath"
     return "sparse" if size > 400 else "dense"
 
 
 def random_linear_form(gens, rng, kind="float"):
-    """u_0 + Σ u_i x_i with random coefficients: small nonzero integers (exact) or normal floats.
+    """u_0 + Σ u_i x_i with random coefficients: small nonzero integers (an exact `kind`: a context or its
+    name) or normal floats.
 
     A random f_0 separates the roots: two roots share an eigenvalue f_0(ζ) only on a hyperplane of
     coefficients (Bondyfalat 2000, §1.1, remark after Alg. 1).
     """
     rng = np.random.default_rng(rng)
     n = len(gens) + 1
-    if kind == "exact":
+    if context(kind).exact:
         values = rng.integers(1, 30, size=n) * rng.choice([-1, 1], size=n)
         coeffs = [sp.Integer(int(v)) for v in values]
     else:

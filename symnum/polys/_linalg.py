@@ -1,14 +1,16 @@
-"""Linear algebra over our three number systems: one call per operation, dispatched on the matrix type.
+"""Linear algebra over our number systems: one call per operation, dispatched on the matrix type (the
+number context of the matrix, :func:`symnum.numbers.matrix_context`).
 
 The algorithms (Schur complement, power iterations) are written once against these few functions.
 """
 
 import mpmath
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sps
 import scipy.sparse.linalg as spla
 import sympy as sp
+
+from symnum.numbers import matrix_context
 
 
 def is_exact(m):
@@ -20,20 +22,9 @@ def is_mpmath(m):
 
 
 def solve(a, b):
-    """a⁻¹ b by a solve (never by forming the inverse): exact LU, mpmath LU, dense LU or sparse ``splu``."""
-    if is_exact(a):
-        # DomainMatrix over QQ (or the fraction field of the parameters): much faster than Matrix.LUsolve.
-        da, db = a.to_DM(), b.to_DM()
-        da, db = da.unify(db)
-        return da.to_field().lu_solve(db.to_field()).to_Matrix()
-    if is_mpmath(a):
-        cols = [mpmath.lu_solve(a, b[:, j]) for j in range(b.cols)]
-        return mpmath.matrix([[c[i] for c in cols] for i in range(a.rows)])
-    if sps.issparse(a):
-        lu = spla.splu(sps.csc_matrix(a))
-        rhs = b.toarray() if sps.issparse(b) else np.asarray(b)
-        return lu.solve(rhs)
-    return sla.solve(a, b.toarray() if sps.issparse(b) else b)
+    """a⁻¹ b by a solve (never by forming the inverse) in the context of `a`'s matrix type: exact LU, mpmath
+    LU, dense LU or sparse ``splu``."""
+    return matrix_context(a).solve(a, b)
 
 
 def real_if_possible(m):

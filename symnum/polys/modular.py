@@ -51,7 +51,7 @@ def multiples_mod_p(polys_terms, cols, rows, p=PRIME, *, transpose=False, row_or
     With ``transpose=True`` the transpose (multiples × monomials); `row_order` permutes the monomials
     first (``rows[row_order]`` become the monomial axis), in one pass without copies of the dense matrix.
     """
-    mat = _core.multiples(residue_terms(polys_terms, p), cols, rows, "float", "sparse").tocoo()
+    mat = _core.multiples(residue_terms(polys_terms, p), cols, rows, "sparse").tocoo()
     r, c = mat.row, mat.col
     if row_order is not None:
         where = np.empty(len(rows), dtype=np.int64)

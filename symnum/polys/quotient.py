@@ -14,6 +14,8 @@ import scipy.sparse.linalg  # noqa: F401  (sps.linalg)
 import sympy as sp  # noqa: F401  (used by the doctests)
 from sympy.polys.matrices.exceptions import DMError
 
+from symnum.numbers import EXACT, FLOAT, matrix_context
+
 from . import _core, _linalg
 from .errors import IllPosedError, InconsistentSystemError, SingularBlockError, SolverBudgetError
 from .resultants import MacaulayMatrix, macaulay_matrix
@@ -57,11 +59,12 @@ def multiplication_matrix(mac, *args, f0=None, format="auto"):
     if not isinstance(mac, MacaulayMatrix):
         mac = macaulay_matrix(mac, args[0], f0=f0, format=format)
     a, b, c, d = mac.blocks()
+    ctx = matrix_context(d)
     try:
-        dc = _linalg.solve(d, c)
+        dc = ctx.solve(d, c)
     except (ZeroDivisionError, RuntimeError, ValueError, np.linalg.LinAlgError, DMError) as exc:
         raise SingularBlockError(f"D is singular ({exc}); the system may have roots at infinity") from None
-    if not _linalg.is_exact(d) and not _linalg.is_mpmath(d) and not np.all(np.isfinite(dc)):
+    if ctx is FLOAT and not np.all(np.isfinite(dc)):
         raise SingularBlockError("D is numerically singular; the system may have roots at infinity")
     return _linalg.sub(a, _linalg.matmul(b, dc))
 
@@ -106,7 +109,7 @@ def multiples_matrix(polys, gens, nu, *, fmt="dense"):
     n = len(gens)
     rows = _core.monomials(n, nu)
     cols = [(i, a) for i, p in enumerate(t) for a in _core.monomials(n, nu - _core.degree(p))]
-    return _core.multiples(t, cols, rows, _core.kind_of(t), fmt), rows, cols
+    return _core.multiples(t, cols, rows, fmt), rows, cols
 
 
 def gap_rank(s, tol=1e-9):
@@ -199,12 +202,12 @@ def _f0_columns(f0, gens, basis, rows):
     out = np.zeros((len(rows), len(basis)), dtype=complex if _any_complex(t0) else float)
     for j, b in enumerate(basis):
         for m, c in t0.items():
-            out[index[_core.add_exp(m, b)], j] += _core.to_number(c, "float")
+            out[index[_core.add_exp(m, b)], j] += FLOAT.convert(c)
     return out, rows, basis
 
 
 def _any_complex(t):
-    return any(isinstance(_core.to_number(c, "float"), complex) for c in t.values())
+    return any(isinstance(FLOAT.convert(c), complex) for c in t.values())
 
 
 def _core_float(mat):
@@ -286,7 +289,7 @@ def _linear_change(t, n, q):
     for p in t:
         acc = {}
         for m, c in p.items():
-            term = {tuple([0] * n): _core.to_number(c, "float")}
+            term = {tuple([0] * n): FLOAT.convert(c)}
             for i, k in enumerate(m):
                 for _ in range(k):
                     term = _dict_mul(term, lin[i])
@@ -344,7 +347,7 @@ def schur_quotient(polys, gens, *, sparse=None, rng=None, retries=2):
 def _infinite_roots(t, gens):
     from .resultants import has_roots_at_infinity
 
-    floats = [{m: _core.to_number(c, "float") for m, c in p.items()} for p in t]
+    floats = [{m: FLOAT.convert(c) for m, c in p.items()} for p in t]
     return has_roots_at_infinity(floats, gens, tol=1e-12)
 
 
@@ -437,7 +440,7 @@ def nullspace_quotient(polys, gens, *, max_degree=None, max_size=4000, tol=1e-9,
     t = _core.terms(polys, gens)
     n = len(gens)
     if exact is None:
-        exact = _core.kind_of(t) == "exact"
+        exact = _core.number_context(t) is EXACT
     degs = sorted((_core.degree(p) for p in t), reverse=True)
     d = max(degs[0] + 1, sum(x - 1 for x in degs[:n]) + 1 if len(degs) >= n else degs[0] + 1)
     last_profile = None
@@ -510,7 +513,7 @@ def _exact_profile(t, n, d):
     profile = np.cumsum(np.bincount(degrees[free], minlength=d + 1)).tolist()
 
     def null_space():
-        mat = _core.multiples(t, cols, rows, "float", "sparse").tocsc()
+        mat = _core.multiples(t, cols, rows, "sparse").tocsc()
         mat = mat @ sps.diags(1.0 / np.maximum(sps.linalg.norm(mat, axis=0), 1e-300))
         null = _null_by_lu(mat, piv_rows, pivots, free)
         if null is None:

@@ -9,6 +9,8 @@ from math import prod
 import numpy as np
 import sympy as sp
 
+from symnum.numbers import SYMBOLIC
+
 from . import _core, _linalg
 
 
@@ -222,8 +224,8 @@ def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None, params=Non
             f"a square system needs n polynomials in n variables, got {len(polys)} and {len(gens)}"
         )
     if f0 is None:
-        kind0 = _core.kind_of(_core.terms(polys, gens, params))
-        f0 = _core.random_linear_form(gens, rng, "float" if kind0 in ("float", "mpmath") else "exact")
+        # integer coefficients keep an exact (or symbolic) system exact
+        f0 = _core.random_linear_form(gens, rng, _core.number_context(_core.terms(polys, gens, params)))
     t = _core.terms([f0, *polys], gens, params)
     degrees = tuple(_core.degree(p) for p in t)
     if min(degrees[1:]) < 1 or degrees[0] < 0:
@@ -238,14 +240,14 @@ def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None, params=Non
         raise AssertionError(
             "Macaulay construction: the monomial sets do not partition x^F"
         )  # pragma: no cover
-    kind = _core.kind_of(t)
-    fmt = _core.default_format(kind, len(rows)) if format == "auto" else format
-    if fmt == "sympy" and kind not in ("exact", "symbolic"):
+    ctx = _core.number_context(t)
+    fmt = _core.default_format(ctx, len(rows)) if format == "auto" else format
+    if fmt == "sympy" and not ctx.exact:
         raise ValueError("format='sympy' needs rational (or symbolic) coefficients")
-    if kind == "symbolic" and fmt != "sympy":
+    if ctx is SYMBOLIC and fmt != "sympy":
         raise ValueError(f"symbolic coefficients need format='sympy' (or 'auto'), got {format!r}")
-    matrix = _core.multiples(t, cols, rows, kind, fmt)
-    return MacaulayMatrix(matrix, rows, cols, sets, nu, degrees, gens, kind, t)
+    matrix = _core.multiples(t, cols, rows, fmt)
+    return MacaulayMatrix(matrix, rows, cols, sets, nu, degrees, gens, ctx.name, t)
 
 
 def sylvester(f0, f1, x, *, format="auto"):
@@ -266,11 +268,10 @@ def sylvester(f0, f1, x, *, format="auto"):
     """
     t0, t1 = _core.terms([f0, f1], [x])
     d0, d1 = _core.degree(t0), _core.degree(t1)
-    kind = _core.kind_of([t0, t1])
-    fmt = _core.default_format(kind, d0 + d1) if format == "auto" else format
+    fmt = _core.default_format(_core.number_context([t0, t1]), d0 + d1) if format == "auto" else format
     triplets = [(m[0] + j, j, c) for j in range(d1) for m, c in t0.items()]
     triplets += [(m[0] + j, d1 + j, c) for j in range(d0) for m, c in t1.items()]
-    return _core.assemble(triplets, (d0 + d1, d0 + d1), kind, fmt)
+    return _core.assemble(triplets, (d0 + d1, d0 + d1), fmt)
 
 
 def top_form_matrix(polys, gens, *, format="auto"):
@@ -292,9 +293,8 @@ def top_form_matrix(polys, gens, *, format="auto"):
     triplets = [
         (index[_core.add_exp(m, a)], j, c) for j, (i, a) in enumerate(cols) for m, c in tops[i].items()
     ]
-    kind = _core.kind_of(t)
-    fmt = _core.default_format(kind, len(rows)) if format == "auto" else format
-    return _core.assemble(triplets, (len(rows), len(cols)), kind, fmt)
+    fmt = _core.default_format(_core.number_context(t), len(rows)) if format == "auto" else format
+    return _core.assemble(triplets, (len(rows), len(cols)), fmt)
 
 
 def has_roots_at_infinity(polys, gens, tol=1e-10):
@@ -376,9 +376,9 @@ def bezoutian(polys, gens, *, format="auto"):
     cols = sorted({b for _, b in theta}, key=lambda e: (sum(e), e))
     ri, ci = {a: k for k, a in enumerate(rows)}, {b: k for k, b in enumerate(cols)}
     triplets = [(ri[a], ci[b], c) for (a, b), c in theta.items() if c != 0]
-    kind = _core.kind_of(t)
-    fmt = _core.default_format(kind, max(len(rows), len(cols))) if format == "auto" else format
-    return _core.assemble(triplets, (len(rows), len(cols)), kind, fmt), rows, cols
+    size = max(len(rows), len(cols))
+    fmt = _core.default_format(_core.number_context(t), size) if format == "auto" else format
+    return _core.assemble(triplets, (len(rows), len(cols)), fmt), rows, cols
 
 
 def _mul_dicts(p, q, n):
