@@ -72,13 +72,16 @@ class Figure:
     choices : dict
         ``point -> text``: how a point with two candidates was chosen (the other one is already in the
         figure, the ray's side, at random).
+    seed : int or None
+        The integer seed the figure was drawn from (:func:`draw`'s ``rng``), None when it was a Generator
+        (a record of the draw, so a corpus report can say how to redraw it).
     """
 
     points: dict = field(default_factory=dict)
     goal_residual: float = math.nan
     tries: int = 0
     choices: dict = field(default_factory=dict)
-    seed: int = 0
+    seed: int | None = 0
 
     @property
     def size(self):
