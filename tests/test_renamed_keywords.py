@@ -143,3 +143,17 @@ def test_solve_system_timeout_and_its_budget_alias():
         old = polys.solve_system(system, gens, method="groebner", budget=60.0, rng=0)
     new = polys.solve_system(system, gens, method="groebner", timeout=60.0, rng=0)
     assert np.array_equal(old.roots, new.roots) and len(new) == 8
+
+
+def test_parametrisation_build_takes_rng():
+    # a classmethod: the alias sits under @classmethod, the class passes through
+    from symnum.vision import constrained as C
+    from symnum.vision.scene_model import parse_model
+    from tests.vision.test_constrained import BOX
+
+    model = parse_model(BOX)
+    new = C.Parametrisation.build(model, rng=3)
+    with pytest.warns(DeprecationWarning, match=r"build\(seed=\.\.\.\) is deprecated: use rng="):
+        old = C.Parametrisation.build(model, seed=3)
+    assert (old.order, old.free, old.dependent) == (new.order, new.free, new.dependent)
+    assert [str(p) for p in old.polynomials] == [str(p) for p in new.polynomials]
