@@ -67,6 +67,20 @@ class NumberContext:
         True when arithmetic is exact (a zero is a zero, no tolerance).
     tol : number
         Below this magnitude a numeric value counts as zero (module doc: where the defaults come from).
+
+    Methods
+    -------
+    convert(x)
+        `x` as a number of the context (expressions with free symbols are kept as they are).
+    is_zero(x), negative(x), size(x)
+        Zero test (within ``tol``), sign, and a value to order real numbers by.
+    sqrt(x), cos(x), sin(x), acos(x), atan2(y, x), pi
+        The elementary functions (elementwise on float arrays).
+    tidy(x)
+        `x` simplified (exact contexts) or as it is.
+    zeros(rows, cols), solve(a, b), eig(a)
+        A zero matrix of the context's type, ``a⁻¹ b`` by LU, and the eigenvalues of a symmetric matrix
+        as ``[(value, multiplicity), …]``, largest first.
     """
 
     name = None
