@@ -16,6 +16,13 @@ there is still the mutant's line (else the entry is stale and the mutant counts 
 every test reaching it passed; *not reached*: no selected test calls the function; *not run*: the run
 stopped before it. The raw score is killed / all; the adjusted score killed / (all - equivalent).
 
+Triage of the mutants not killed. An entry of the same file with ``kind = "outside"`` (and its mutated line
+and reason) marks a survivor, or a mutant no test reaches, as outside any formula the thesis prints and
+without a meaningful observable (plot styling, a default repetition count, the range of a random scene
+sampler): the report lists it as "survived (outside a printed formula: reason)" and it STILL counts as not
+killed in both scores (only an equivalent mutant leaves the denominator). Every other mutant not killed is
+*untriaged*; the report and the summary give their number (the target is 0).
+
 Sampling. ``--sample N`` runs, in each file, a seeded uniform sample of N of its mutants (every mutant
 when the file has fewer) and counts only those: the score is then an estimate, reported with its 95 %
 Wilson interval. The sample is a function of the mutants' names only (sorted, shuffled with a fixed seed),
@@ -44,6 +51,7 @@ import tomllib
 GATE = "tests/reproduce/test_items_gate.py"
 DOCTESTS = ".ci/mutation_doctests.py"
 EQUIVALENT = Path(".ci/mutation-equivalent.toml")
+KINDS = ("equivalent", "outside")  # the triage of an entry of EQUIVALENT (default "equivalent")
 # The exhaustive study of App. E (10^4 radii x 20 scales, ~10 minutes): its reduced versions are selected.
 SWEEP_FULL = "tests/digital/test_digital_sweep.py::test_exhaustive_sweep_every_radius_to_10_000_every_k_to_20"
 # The full grid of check 14 (1.5 minutes): its reduced grid runs in the selection.
@@ -88,7 +96,8 @@ GROUPS = {
         "deselect": ROTATIONS_FULL,
     },
     "vision": {
-        "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "kruppa", "camera")],
+        # p3p.py and, once it is split into a front door and its parts (issue 18), those parts
+        "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "_p3p_*", "p3p_regions", "kruppa", "camera")],
         "skip": [],
         "tests": ["tests/vision", "tests/property/test_p3p.py"],
         "deselect": [P3P_MILLION],
@@ -118,7 +127,8 @@ KILLED = {1, 3, 37}
 TIMEOUT = {36, 24, -24, 152, 255, -9, -11}
 SURVIVED = {0, 35}
 NO_TESTS = {33, 5}
-NOT_KILLED = SURVIVED | NO_TESTS | {None, 2, 34}
+NOT_RUN = {None, 2, 34}
+NOT_KILLED = SURVIVED | NO_TESTS | NOT_RUN
 SAMPLE = Path("mutants/sample.json")
 SAMPLE_SEED = 17
 
@@ -234,34 +244,47 @@ def load_equivalent():
 
 
 def classify(by_file):
-    """Per file: counts and the list of (mutant, status, diff, reason) not killed."""
+    """Per file: counts and the list of (mutant, status, diff, triage) not killed, where triage is the
+    reason of a current ``kind = "outside"`` entry or None (untriaged)."""
     equivalent = load_equivalent()
     open_keys = [k for codes in by_file.values() for k, c in codes.items() if c in NOT_KILLED]
     listed = [k for k in equivalent if any(k in codes for codes in by_file.values())]
     diff_of = diffs(sorted(set(open_keys) | set(listed)))
     rows, open_mutants, problems = [], [], []
+    counts = ("all", "killed", "timeout", "equivalent", "survived", "outside", "no_tests", "not_run")
     for source, codes in by_file.items():
-        n = dict.fromkeys(("all", "killed", "timeout", "equivalent", "survived", "no_tests", "not_run"), 0)
+        n = dict.fromkeys(counts, 0)
         for key, code in codes.items():
             n["all"] += 1
             entry = equivalent.get(key)
+            kind = entry.get("kind", "equivalent") if entry else None
+            if entry and kind not in KINDS:
+                problems.append(f"`{key}`: unknown kind {kind!r} (known: {', '.join(KINDS)})")
+                entry = None
             if code in KILLED | TIMEOUT:
                 n["killed" if code in KILLED else "timeout"] += 1
                 if entry:
-                    problems.append(f"`{key}` is listed as equivalent but a test kills it ({code})")
+                    problems.append(f"`{key}` is listed as {kind} but a test kills it ({code})")
                 continue
-            if code in SURVIVED and entry:
-                if entry.get("mutated", "").strip() in mutated_lines(diff_of[key]):
-                    n["equivalent"] += 1
-                    continue
-                problems.append(
-                    f"`{key}`: the equivalence entry is stale (its mutated line is not the mutant's)"
-                )
+            current = entry and entry.get("mutated", "").strip() in mutated_lines(diff_of[key])
+            if entry and not current and code not in NOT_RUN:
+                problems.append(f"`{key}`: the {kind} entry is stale (its mutated line is not the mutant's)")
+            if current and kind == "equivalent" and code in SURVIVED:
+                n["equivalent"] += 1
+                continue
             status = "survived" if code in SURVIVED else "no_tests" if code in NO_TESTS else "not_run"
             n[status] += 1
-            open_mutants.append((source, key, status, diff_of.get(key, "")))
+            # outside a printed formula: triaged, still not killed (only a mutant that ran)
+            triage = entry["reason"] if current and kind == "outside" and status != "not_run" else None
+            n["outside"] += triage is not None
+            open_mutants.append((source, key, status, diff_of.get(key, ""), triage))
         rows.append((source, n))
     return rows, open_mutants, problems
+
+
+def untriaged(n):
+    """Mutants not killed, not equivalent and not triaged as outside a printed formula."""
+    return n["survived"] + n["no_tests"] + n["not_run"] - n.get("outside", 0)
 
 
 def score(n):
@@ -280,9 +303,9 @@ def total(rows):
 
 
 TABLE_HEAD = [
-    "| file | mutants | killed (timeout) | equivalent | survived | not reached | not run | raw | adjusted |"
-    " 95 % interval |",
-    "|---|---|---|---|---|---|---|---|---|---|",
+    "| file | mutants | killed (timeout) | equivalent | survived | not reached | not run | of these outside |"
+    " untriaged | raw | adjusted | 95 % interval |",
+    "|---|---|---|---|---|---|---|---|---|---|---|---|",
 ]
 
 
@@ -292,7 +315,8 @@ def table_row(name, n):
     interval = f"{low:.0%}–{high:.0%}" if n.get("population", n["all"]) > n["all"] else "exact"
     mutants = f"{n['all']} of {n['population']}" if n.get("population", n["all"]) > n["all"] else n["all"]
     return (f"| {name} | {mutants} | {killed} ({n['timeout']}) | {n['equivalent']} | {n['survived']} | "
-            f"{n['no_tests']} | {n['not_run']} | {raw:.1%} | {adjusted:.1%} | {interval} |")  # fmt: skip
+            f"{n['no_tests']} | {n['not_run']} | {n.get('outside', 0)} | {untriaged(n)} | {raw:.1%} | "
+            f"{adjusted:.1%} | {interval} |")  # fmt: skip
 
 
 def population(spec):
@@ -331,15 +355,20 @@ def write_report(group, seconds, children, add_to_previous=False):
         report += [note, ""]
     report += TABLE_HEAD + [table_row(f"`{s}`", n) for s, n in rows] + [table_row("all", all_n), ""]
     report += ["raw = killed / mutants; adjusted = killed / (mutants - equivalent) "
-               "(equivalent: .ci/mutation-equivalent.toml, with the reasons).", ""]  # fmt: skip
+               "(equivalent: .ci/mutation-equivalent.toml, with the reasons). *Outside*: not killed, "
+               "triaged as outside any formula the thesis prints (same file, `kind = \"outside\"`); "
+               "they count as not killed in both scores. *Untriaged*: not killed and neither.",
+               "", f"Untriaged: {untriaged(all_n)}.", ""]  # fmt: skip
     if problems:
         report += ["## Problems in the equivalence list", ""] + [f"- {p}" for p in problems] + [""]
     report += ["## Not killed", ""]
-    for _source, key, status, diff in open_mutants:
-        report += [f"### `{key}` ({status})", "", "```diff", diff, "```", ""]
+    for _source, key, status, diff, triage in open_mutants:
+        label = f"{status} (outside a printed formula: {triage})" if triage else f"{status}, untriaged"
+        report += [f"### `{key}`", "", label, "", "```diff", diff, "```", ""]
     (out / f"{group}.md").write_text("\n".join(report) + "\n")
     summary = {"rows": rows, "total": all_n, "seconds": seconds, "problems": problems,
-               "open": [k for _, k, _, _ in open_mutants]}  # fmt: skip
+               "open": [k for _, k, _, _, _ in open_mutants],
+               "untriaged": [k for _, k, _, _, t in open_mutants if t is None]}  # fmt: skip
     previous.write_text(json.dumps(summary, indent=1))
     return group, all_n, seconds
 
@@ -415,6 +444,7 @@ def write_summary():
         lines += [f"## {g} ({minutes} min)", ""] + TABLE_HEAD
         lines += [table_row(f"`{source}`", n) for source, n in data["rows"]]
         lines += [table_row(f"{g}: all", data["total"]), ""]
+        lines += [f"Untriaged in {g}: {untriaged(data['total'])}.", ""]
     summary = Path("mutation-report") / "summary.md"
     summary.write_text("\n".join(lines) + "\n")
     print(summary.read_text())
