@@ -96,8 +96,7 @@ GROUPS = {
         "deselect": ROTATIONS_FULL,
     },
     "vision": {
-        # p3p.py and, once it is split into a front door and its parts (issue 18), those parts
-        "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "_p3p_*", "p3p_regions", "kruppa", "camera")],
+        "mutate": [f"symnum/vision/{m}.py" for m in ("p3p", "kruppa", "camera")],
         "skip": [],
         "tests": ["tests/vision", "tests/property/test_p3p.py"],
         "deselect": [P3P_MILLION],
