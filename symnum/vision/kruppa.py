@@ -266,8 +266,9 @@ def solve_macaulay(system, nu=6):
     r = np.linalg.qr(mat.T, mode="r")
     _, s, vh = np.linalg.svd(r)
     small = s[::-1]
-    # Numerical corank: the largest gap among the smallest singular values.
-    head = small[:12] / s[0]
+    # Numerical corank: the largest gap between consecutive singular values, over the whole spectrum (a
+    # window of the 12 smallest could not see a corank of 12 or more: 16 roots read as null_dim = 1).
+    head = small / s[0]
     null_dim = int(np.argmax(head[1:] / np.maximum(head[:-1], 1e-300))) + 1
     w = vh[-1]
     index = {e: k for k, e in enumerate(rows)}
