@@ -68,6 +68,18 @@ def api(out):
              "Every public name of every subpackage (its ``__all__``), from its docstring.", "",
              ".. toctree::", "   :maxdepth: 1", ""] + [f"   {p}" for p in pages]  # fmt: skip
     _write(out / "index.rst", "\n".join(index) + "\n")
+    _drop_stale_pages(
+        out / "generated", {f"symnum.{sub}.{n}" for sub in SUBPACKAGES for n in public_names(sub)}
+    )
+
+
+def _drop_stale_pages(folder, names):
+    """Remove autosummary pages of names no longer public (a renamed function's old page is in no toctree,
+    which ``sphinx -W`` refuses); the pages of public names and their members are kept."""
+    for page in folder.glob("symnum.*.rst") if folder.is_dir() else ():
+        stem = page.name[: -len(".rst")]
+        if not any(stem == n or stem.startswith(n + ".") for n in names):
+            page.unlink()
 
 
 def _plain(o):
