@@ -148,3 +148,17 @@ def test_polys_take_a_context_or_its_name():
         == _core.to_number(sympy.Rational(1, 8), "float")
         == 0.125
     )
+
+
+def test_multivectors_widen_exact_numbers_through_the_contexts():
+    from symnum.algebra import Algebra
+
+    alg = Algebra(3)
+    x = sympy.Symbol("x")
+    exact = alg.multivector({"e1": sympy.Rational(1, 3), "e2": Fraction(2, 7), "e3": x, "e12": sympy.sqrt(2)})
+    floats = (exact + alg.e1 * 0.5).values
+    assert floats == (1 / 3 + 0.5, 2 / 7, x, 2**0.5)  # numbers to float, the symbol kept
+    with mpmath.workdps(40):
+        mp = exact + alg.e1 * mpmath.mpf(0)
+        assert mp.values[:2] == (MPMATH.convert(sympy.Rational(1, 3)), MPMATH.convert(Fraction(2, 7)))
+        assert mp.values[2] == x and abs(mp.values[3] - mpmath.sqrt(2)) < mpmath.mpf(10) ** -39

@@ -25,6 +25,7 @@ import numpy as np
 import sympy
 
 from symnum._sympy import as_sympy
+from symnum.numbers import FLOAT, MPMATH
 
 from ._tables import bits, popcount
 
@@ -106,8 +107,8 @@ class Multivector:
     @classmethod
     def _from_values(cls, algebra, masks, values):
         values = tuple(_normalise(v) for v in values)
-        if not _is_exact(values) and (kind := _number_kind(values)) is not None:
-            values = tuple(_to_kind(v, kind) for v in values)  # the widest type (module doc)
+        if not _is_exact(values) and (ctx := _widest_context(values)) is not None:
+            values = tuple(_widened(v, ctx) for v in values)  # the widest type (module doc)
         return cls._new(algebra, tuple(masks), values, _batch_shape(values), _is_exact(values))
 
     # --- inspection --------------------------------------------------------------------------------------
@@ -451,28 +452,22 @@ class Multivector:
         return rev * _reciprocal(scalar)
 
 
-def _number_kind(values):
-    """``"mpmath"`` or ``"float"`` for inexact coefficient tuples (mpmath wins over float), else None."""
-    kind = None
+def _widest_context(values):
+    """The number context exact numbers among `values` widen to: ``MPMATH`` when one is an mpmath number,
+    ``FLOAT`` when one is a float or an array, else None (coefficients with free symbols do not count: they
+    stay symbolic, unlike :func:`symnum.numbers.context_of`, for which they make the whole SYMBOLIC)."""
+    ctx = None
     for v in values:
         if isinstance(v, mpmath.ctx_mp_python.mpnumeric):
-            return "mpmath"
+            return MPMATH
         if isinstance(v, (float, np.ndarray, np.floating)):
-            kind = "float"
-    return kind
+            ctx = FLOAT
+    return ctx
 
 
-def _to_kind(v, kind):
-    """An exact number as a float or an mpmath number; symbolic coefficients (free symbols) are kept."""
-    if isinstance(v, sympy.Basic):
-        if v.free_symbols:
-            return v
-        if kind == "mpmath":
-            return mpmath.mpmathify(v.evalf(mpmath.mp.dps + 5)) if not v.is_Integer else mpmath.mpf(int(v))
-        return complex(v) if not v.is_real else float(v)
-    if isinstance(v, Fraction):
-        return mpmath.mpf(v.numerator) / v.denominator if kind == "mpmath" else float(v)
-    return v
+def _widened(v, ctx):
+    """An exact number (SymPy, ``Fraction``) in `ctx`; other coefficients, and symbolic ones, as they are."""
+    return ctx.convert(v) if isinstance(v, (sympy.Basic, Fraction)) else v
 
 
 def _nonzero_anywhere(v):
@@ -485,10 +480,10 @@ def _widen(x, y):
     if x.exact == y.exact:
         return x, y
     exact, other = (x, y) if x.exact else (y, x)
-    kind = _number_kind(other.values)
-    if kind is None or not any(isinstance(v, (sympy.Basic, Fraction)) for v in exact.values):
+    ctx = _widest_context(other.values)
+    if ctx is None or not any(isinstance(v, (sympy.Basic, Fraction)) for v in exact.values):
         return x, y
-    values = tuple(_to_kind(v, kind) for v in exact.values)
+    values = tuple(_widened(v, ctx) for v in exact.values)
     widened = Multivector._new(exact.algebra, exact.masks, values, exact.batch_shape, _is_exact(values))
     widened._grade = exact._grade
     return (widened, y) if x.exact else (x, widened)
