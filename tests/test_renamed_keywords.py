@@ -9,11 +9,14 @@ import pytest
 import sympy as sp
 
 from symnum._compat import python_random, renamed_keywords
+from symnum.algebra.brackets import parse
+from symnum.algebra.straighten import is_identity, is_identity_random
 from symnum.polys import _core, gbsolve
 from symnum.proving import binomial, noisy, order, parse_statement
 from symnum.proving.alphageometry import sketch
 from symnum.proving.alphageometry.reader import parse_problem, read_defs
 
+PLUCKER = parse("[abc][ade] - [abd][ace] + [abe][acd]")  # a Grassmann–Plücker identity
 TRIANGLE = parse_statement("expect: true\npoints A B C\nM = midpoint(A, B)\nshow collinear(A, B, M)")
 
 
@@ -37,6 +40,8 @@ def _calls():
         ("segments_on_circle", lambda **kw: noisy.segments_on_circle(n=4, sigma=0.1, **kw)),
         ("random_instance", lambda **kw: binomial.random_instance(TRIANGLE, **kw)),
         ("draw", lambda **kw: sketch.draw(problem, defs, **kw).points),
+        ("is_identity_random", lambda **kw: is_identity_random(PLUCKER, **kw)),
+        ("is_identity", lambda **kw: is_identity(PLUCKER, method="random", **kw)),
         (
             "modular_dimension",
             lambda **kw: gbsolve.modular_dimension(_core.terms([x * y - 1, x**2 - y], [x, y]), 2, **kw),

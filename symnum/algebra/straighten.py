@@ -34,10 +34,10 @@ True
 
 import heapq
 import itertools
-import random
 
 import sympy
 
+from symnum._compat import python_random, renamed_keywords
 from symnum._sympy import as_sympy
 from symnum.algebra.bracket_points import point_key, sort_with_sign
 from symnum.algebra.bracket_ring import BracketPolynomial, _is_zero, _split, bracket
@@ -252,12 +252,15 @@ def _random_metric(rank, rng, size):
     return m
 
 
-def is_identity_random(p, trials=3, seed=0, size=10**6, metric=None):
+@renamed_keywords(seed="rng")
+def is_identity_random(p, trials=3, rng=0, size=10**6, metric=None):
     """True when ``p`` vanishes at ``trials`` random integer configurations (exact arithmetic).
 
     Schwartz–Zippel: a non-identity of degree ``k`` in the coordinates vanishes at one random point with
     probability at most ``k / (2·size + 1)``. 𝓗 atoms get random ∞ points (a random hyperplane), 𝓠
-    atoms a random symmetric metric unless ``metric`` is given.
+    atoms a random symmetric metric unless ``metric`` is given. The configurations are drawn from ``rng``
+    (a seed or a numpy Generator; an integer seeds Python's :class:`random.Random`; ``seed=`` is its
+    deprecated alias).
 
     Examples
     --------
@@ -265,7 +268,7 @@ def is_identity_random(p, trials=3, seed=0, size=10**6, metric=None):
     >>> is_identity_random(parse("[abc][ade] - [abd][ace] + [abe][acd]"))
     True
     """
-    rng = random.Random(seed)
+    rng = python_random(rng)
     for _ in range(trials):
         q = metric if metric is not None else _random_metric(p.rank, rng, 100)
         if p.evaluate(_random_configuration(p, rng, size), metric=q) != 0:
@@ -273,7 +276,8 @@ def is_identity_random(p, trials=3, seed=0, size=10**6, metric=None):
     return True
 
 
-def is_identity(p, method="both", order=None, trials=3, seed=0):
+@renamed_keywords(seed="rng")
+def is_identity(p, method="both", order=None, trials=3, rng=0):
     """Is ``p`` zero on every configuration? By normal form, by random evaluation, or both.
 
     Parameters
@@ -282,8 +286,9 @@ def is_identity(p, method="both", order=None, trials=3, seed=0):
     method : {"both", "normal_form", "random"}
         ``"both"`` runs both tests and raises if they disagree (which would be a bug, or a relation
         involving 𝓠 that straightening does not know, e.g. a Gram determinant).
-    order, trials, seed : optional
-        Passed to :func:`straighten` / :func:`is_identity_random`.
+    order, trials, rng : optional
+        Passed to :func:`straighten` / :func:`is_identity_random` (``seed=`` is the deprecated alias of
+        ``rng``).
 
     Returns
     -------
@@ -305,10 +310,10 @@ def is_identity(p, method="both", order=None, trials=3, seed=0):
     if method == "normal_form":
         return is_identity_normal_form(p, order)
     if method == "random":
-        return is_identity_random(p, trials, seed)
+        return is_identity_random(p, trials, rng)
     if method != "both":
         raise ValueError(f"method must be 'both', 'normal_form' or 'random', got {method!r}")
-    by_form, by_value = is_identity_normal_form(p, order), is_identity_random(p, trials, seed)
+    by_form, by_value = is_identity_normal_form(p, order), is_identity_random(p, trials, rng)
     if by_form != by_value:
         raise ArithmeticError(f"normal form says {by_form}, random evaluation says {by_value} for {p}")
     return by_form

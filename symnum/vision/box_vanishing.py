@@ -2,6 +2,8 @@
 principal point as the orthocentre of their triangle, the focal length, and the rotation they give.
 """
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .box_model import CODES, EDGES
@@ -106,11 +108,29 @@ def focal_from_vanishing(i, j, k):
     return -((np.asarray(i) - p) * (np.asarray(j) - p)).sum(axis=-1), p
 
 
+class VanishingIntrinsics(NamedTuple):
+    """What :func:`intrinsics_from_vanishing` returns: ``f, u0, v0, valid, reason`` (a tuple, as before), and
+    :attr:`mask`, the house's validity word (the same array as ``valid``)."""
+
+    f: np.ndarray
+    u0: np.ndarray
+    v0: np.ndarray
+    valid: np.ndarray
+    reason: np.ndarray
+
+    @property
+    def mask(self):
+        """True where f, u_0, v_0 are valid (``valid``; DESIGN.md: ``mask`` in every batched result)."""
+        return self.valid
+
+
 def intrinsics_from_vanishing(v):
     """f, u_0, v_0 from three homogeneous vanishing points ``(..., 3, 3)`` (Alg. 7 step 5, Prop. 55).
 
     Returns
     -------
+    VanishingIntrinsics
+        The tuple ``(f, u0, v0, valid, reason)``, also by name, with ``mask`` (= ``valid``):
     f, u0, v0 : ndarray
         NaN where not valid.
     valid : ndarray of bool
@@ -131,6 +151,8 @@ def intrinsics_from_vanishing(v):
     >>> f, u0, v0, ok, why = intrinsics_from_vanishing(np.array([[1.0, 0, 0], [0, 1, 1], [1, 1, 1]]))
     >>> bool(ok), str(why), float(f)
     (False, 'vanishing point at infinity', nan)
+    >>> bool(intrinsics_from_vanishing((K @ R).T).mask)
+    True
     """
     v = np.asarray(v, dtype=float)
     scale = np.linalg.norm(v[..., :2], axis=-1)
@@ -146,7 +168,9 @@ def intrinsics_from_vanishing(v):
         "",
     )
     valid = reason == ""
-    return (*(np.where(valid, w, np.nan) for w in (f, p[..., 0], p[..., 1])), valid, reason)
+    return VanishingIntrinsics(
+        *(np.where(valid, w, np.nan) for w in (f, p[..., 0], p[..., 1])), valid, reason
+    )
 
 
 def rotation_from_vanishing(K, v):

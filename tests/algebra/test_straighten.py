@@ -180,7 +180,7 @@ def test_both_identity_tests_agree(seed):
     p = random_polynomial(rng, 3, 3, list("abcdef"))
     relation = grassmann_plucker("", "".join(rng.sample("abcdef", 4)), "".join(rng.sample("abcdef", 2)))
     for candidate in (p, relation, p * relation, relation * rng.randint(1, 4) + p - p):
-        assert is_identity_normal_form(candidate) == is_identity_random(candidate, seed=seed)
+        assert is_identity_normal_form(candidate) == is_identity_random(candidate, rng=seed)
         assert is_identity(candidate) == is_identity_normal_form(candidate)
 
 
