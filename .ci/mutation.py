@@ -213,9 +213,10 @@ def generate(group):
     log = Path(f"mutants/mutmut-{group}-generate.log")
     with open(log, "w") as out:
         subprocess.run([str(mutmut_script()), "run", "no-such-mutant"], check=False, stdout=out, stderr=out)
-    if not Path("mutants/mutmut-stats.json").exists():
-        tail = log.read_text(errors="replace")[-3000:]
-        raise SystemExit(f"mutmut wrote no test map (its clean run failed?); the end of {log}:\n{tail}")
+    text = log.read_text(errors="replace")
+    # the test map can be written before the clean run fails: then no mutant would run (all "not run")
+    if not Path("mutants/mutmut-stats.json").exists() or "Failed to run clean test" in text:
+        raise SystemExit(f"mutmut's clean run of the tests failed; the end of {log}:\n{text[-3000:]}")
 
 
 def mutmut_script():

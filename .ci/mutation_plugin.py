@@ -12,7 +12,7 @@ recomputation once per mutant (about a second for P3P's M_{x1}).
 import sys
 
 # Memo dicts at module level (filled on first use, like an lru_cache): emptied too.
-MEMO_DICTS = {"symnum.rotations.decompose": ("_BLOCKS",), "symnum.rotations.baselines": ("_DENSE",)}
+MEMO_DICTS = {"symnum.rotations.decompose_schur": ("_BLOCKS",), "symnum.rotations.baselines": ("_DENSE",)}
 
 
 def _clear_symnum_caches():
