@@ -142,10 +142,10 @@ def test_polys_take_a_context_or_its_name():
     }
     assert all(name == kind for name, kind in kinds.items())
     t = _core.terms(system, [x, y])
-    assert _core.number_context(t) is EXACT and _core.kind_of(t) == "exact"
+    assert _core.number_context(t) is EXACT and _core.number_context(t).name == "exact"
     assert (
-        _core.to_number(sympy.Rational(1, 8), FLOAT)
-        == _core.to_number(sympy.Rational(1, 8), "float")
+        context(FLOAT).convert(sympy.Rational(1, 8))
+        == context("float").convert(sympy.Rational(1, 8))
         == 0.125
     )
 

@@ -123,11 +123,6 @@ def number_context(polys_terms):
     return context_of(c for t in polys_terms for c in t.values())
 
 
-def kind_of(polys_terms):
-    """The name of :func:`number_context` (``"exact"``, ``"symbolic"``, ``"float"`` or ``"mpmath"``)."""
-    return number_context(polys_terms).name
-
-
 def degree(t):
     """Total degree of a term dict (−1 for the zero polynomial)."""
     return max((sum(m) for m in t), default=-1)
@@ -170,11 +165,6 @@ def monomial_expr(e, gens):
 
 def add_exp(a, b):
     return tuple(i + j for i, j in zip(a, b, strict=True))
-
-
-def to_number(c, kind):
-    """Coefficient `c` as a number of `kind` (a context or its name): ``context(kind).convert(c)``."""
-    return context(kind).convert(c)
 
 
 def to_sympy(c):

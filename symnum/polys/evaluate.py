@@ -5,7 +5,8 @@ import mpmath
 import numpy as np
 import scipy.sparse as sps
 
-from . import _core
+from symnum.numbers import FLOAT, MPMATH
+
 from .newton import newton
 
 
@@ -19,9 +20,7 @@ class PolyEval:
         self.n = n
         self.exps = [np.array(list(t), dtype=np.int64).reshape(-1, n) for t in polys_terms]
         self.coeffs = [list(t.values()) for t in polys_terms]
-        self.cfloat = [
-            np.array([_core.to_number(c, "float") for c in cs], dtype=complex) for cs in self.coeffs
-        ]
+        self.cfloat = [np.array([FLOAT.convert(c) for c in cs], dtype=complex) for cs in self.coeffs]
         self._stacked = None
 
     def _float_layout(self):
@@ -78,7 +77,7 @@ class PolyEval:
 
     def _c(self, x):
         if x.dtype == object:
-            return [np.array([_core.to_number(c, "mpmath") for c in cs], dtype=object) for cs in self.coeffs]
+            return [np.array([MPMATH.convert(c) for c in cs], dtype=object) for cs in self.coeffs]
         return self.cfloat
 
     def backward_error(self, x):

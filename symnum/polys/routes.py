@@ -28,6 +28,8 @@ import numpy as np
 import scipy.linalg as sla
 import sympy as sp
 
+from symnum.numbers import FLOAT
+
 from . import _core
 from .errors import (
     IllPosedError,
@@ -172,13 +174,13 @@ def _back_substitute(roots, reduced, subs, gens):
     values = {g: roots[:, i] for i, g in enumerate(reduced)}
     for var, expr in reversed(subs):
         if not values:  # a linear system: the last variable eliminated is a constant
-            values[var] = np.full(len(roots), complex(_core.to_number(expr, "float")))
+            values[var] = np.full(len(roots), complex(FLOAT.convert(expr)))
             continue
         t = _core.terms([expr], list(values))[0]
         keys = list(values)
         out = np.zeros(len(roots), dtype=complex)
         for m, c in t.items():
-            term = np.full(len(roots), complex(_core.to_number(c, "float")))
+            term = np.full(len(roots), complex(FLOAT.convert(c)))
             for g, e in zip(keys, m, strict=True):
                 term = term * values[g] ** e
             out = out + term

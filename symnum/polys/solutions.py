@@ -7,6 +7,8 @@ from dataclasses import dataclass, field
 import mpmath
 import numpy as np
 
+from symnum.numbers import SYMBOLIC
+
 from . import _core
 from .errors import IllPosedError
 from .evaluate import PolyEval, _condition, _root_condition, newton_polish
@@ -229,7 +231,7 @@ def _finish(roots, mult, t, gens, dimension, polish, dps, tol, method, q, bezout
             f"{int(mult.sum())} roots with multiplicity, but the quotient has dimension {dimension}"
         )
     radius = np.full(len(roots), np.inf)
-    if certified.any() and _core.kind_of(t) != "symbolic":
+    if certified.any() and _core.number_context(t) is not SYMBOLIC:
         proven, radius[certified] = certify.krawczyk(t, roots[certified])
         radius[np.flatnonzero(certified)[~proven]] = np.inf
     proven = np.isfinite(radius) & certify.disjoint(roots, np.where(np.isfinite(radius), radius, 0.0))
