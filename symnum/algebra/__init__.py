@@ -30,13 +30,15 @@ Multivector(Algebra(3): e1 - e2)
 [-sqrt(3)/2, 0, 1/2]
 """
 
+from . import clifford as _clifford
 from . import dictionary
+from . import straighten as _straighten
 from .algebras import Algebra
 from .bracket_gc import GCExpression, point, points
 from .bracket_parse import BracketSyntaxError
 from .brackets import BracketKernel, BracketPolynomial, compile_polynomial, evaluate, to_sympy
 from .brackets import parse as parse_brackets
-from .clifford import exp, matrix_to_rotor, project, reflect, reject, rotor, rotor_between, rotor_to_matrix
+from .clifford import *  # noqa: F403 (its whole public API; __all__ below lists it from clifford.__all__)
 from .dictionary import BracketRatio
 from .grassmann import (
     bracket,
@@ -56,14 +58,7 @@ from .grassmann import (
     shuffles,
 )
 from .multivector import Multivector
-from .straighten import (
-    grassmann_plucker,
-    is_identity,
-    is_identity_normal_form,
-    is_identity_random,
-    is_standard,
-    straighten,
-)
+from .straighten import *  # noqa: F403 (its whole public API; __all__ below lists it)
 
 
 def geometric(a, b):
@@ -130,15 +125,8 @@ __all__ = [
     "hodge",
     "dual",
     "undual",
-    # Clifford
-    "exp",
-    "rotor",
-    "rotor_between",
-    "reflect",
-    "project",
-    "reject",
-    "rotor_to_matrix",
-    "matrix_to_rotor",
+    # Clifford (every public name of symnum.algebra.clifford)
+    *_clifford.__all__,
     # Grassmann–Cayley
     "bracket",
     "join",
@@ -166,11 +154,7 @@ __all__ = [
     "evaluate",
     "to_sympy",
     "compile_polynomial",
-    "straighten",
-    "is_standard",
-    "grassmann_plucker",
-    "is_identity",
-    "is_identity_normal_form",
-    "is_identity_random",
+    # straightening (every public name of symnum.algebra.straighten)
+    *_straighten.__all__,
     "dictionary",
 ]

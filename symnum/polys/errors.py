@@ -7,6 +7,20 @@ import numpy as np
 from symnum import errors
 from symnum.errors import SymnumError
 
+__all__ = [
+    "SolverError",
+    "PositiveDimensionalError",
+    "InconsistentSystemError",
+    "IllPosedError",
+    "SolverBudgetError",
+    "InputError",
+    "SingularBlockError",
+    "RingError",
+    "UnknownVariableError",
+    "ExactDivisionError",
+    "NotPolynomialError",
+]
+
 
 class SolverError(SymnumError, ValueError):
     """The system cannot be solved as posed; the message says why."""

@@ -14,14 +14,7 @@ from symnum._compat import renamed_keywords
 
 # Names defined here before the split into errors, evaluate, quotient, routes and solutions: still importable
 # from this module, where code written against it finds them.
-from .errors import (  # noqa: F401
-    IllPosedError,
-    InconsistentSystemError,
-    InputError,
-    PositiveDimensionalError,
-    SolverBudgetError,
-    SolverError,
-)
+from .errors import *  # noqa: F403 (the solver errors were defined here)
 from .evaluate import PolyEval, newton_polish  # noqa: F401
 from .quotient import Quotient, nullspace_quotient, schur_quotient  # noqa: F401
 from .routes import (  # noqa: F401
