@@ -468,10 +468,6 @@ def _format_leads(leads, names, limit=6):
     return ", ".join(out[:limit]) + (", …" if len(out) > limit else "")
 
 
-def _coords(nf, index):
-    return {index[tuple(m)]: Fraction(int(c.p), int(c.q)) for m, c in nf.raw.to_dict().items()}
-
-
 class _Reducer:
     """Normal forms NF_G(x^e) over ℚ by one fraction-free reduction in C per monomial.
 
@@ -619,17 +615,6 @@ def _nmod_combined(mats, c, p):
                 acc[i] = (acc.get(i, 0) + ci * v.numerator * inverse[den]) % p
         for i, v in acc.items():
             mat[i, j] = v
-    return mat
-
-
-def _nmod_mat(cols, p):
-    delta = len(cols)
-    mat = flint.nmod_mat(delta, delta, p)
-    for j, col in enumerate(cols):
-        for i, v in col.items():
-            if v.denominator % p == 0:
-                return None
-            mat[i, j] = v.numerator * pow(v.denominator, -1, p) % p
     return mat
 
 
