@@ -15,12 +15,12 @@ Beyond proving: :mod:`~symnum.proving.order` (constructive order and reducing se
 :mod:`~symnum.proving.discovery` (property discovery in the bracket algebra, III ch. 3, Alg. 6) and
 :mod:`~symnum.proving.noisy` (noisy instances and inconsistent descriptions, III §1.3).
 
-:func:`prove` runs one method in a worker process with a time budget; :func:`load_corpus` gives the
-shipped corpus (``symnum prove --corpus`` on the command line). :mod:`~symnum.proving.gclc` reads GCLC's
-theorem files and :func:`run_gclc` runs every method on them (``symnum prove --gclc DIR``);
-:mod:`~symnum.proving.alphageometry` reads AlphaGeometry's problem language, draws each problem's figure
-and proves it on the figure's component (``symnum prove --ag ag:jgex``). :func:`run_jobs` runs statements
-and methods as parallel tasks (a process pool or a Dask cluster).
+:func:`prove` runs one method in a worker process with a time budget; :func:`load_corpus` gives the shipped
+corpus (``symnum prove --corpus`` on the command line), :func:`corpus_statement` one of its statements by
+name. :mod:`~symnum.proving.gclc` reads GCLC's theorem files and :func:`run_gclc` runs every method on them
+(``symnum prove --gclc DIR``); :mod:`~symnum.proving.alphageometry` reads AlphaGeometry's problem language,
+draws each problem's figure and proves it on the figure's component (``symnum prove --ag ag:jgex``).
+:func:`run_jobs` runs statements and methods as parallel tasks (a process pool or a Dask cluster).
 
 Examples
 --------
@@ -63,7 +63,17 @@ from .model import (
 from .noisy import conclusion_drift, constraint_rank, inconsistency, project
 from .order import Description, build_in_order, constructive_order, reducing_set
 from .proof import Deadline, Proof, Timeout
-from .runner import METHODS, corpus_dir, corpus_paths, load_corpus, prove, prove_all, run_corpus, run_jobs
+from .runner import (
+    METHODS,
+    corpus_dir,
+    corpus_paths,
+    corpus_statement,
+    load_corpus,
+    prove,
+    prove_all,
+    run_corpus,
+    run_jobs,
+)
 from .statement import Statement, StatementSyntaxError, format_statement, load_statement, parse_statement
 from .vectors import VectorBackend, vector_model
 from .wu import basic_set, characteristic_set, initial, pclass, prem, remainder, split
@@ -119,6 +129,7 @@ __all__ = [
     "coordinate_model",
     "corpus_dir",
     "corpus_paths",
+    "corpus_statement",
     "eliminate",
     "elimination_ideal",
     "initial",

@@ -28,19 +28,11 @@ References
 
 Examples
 --------
->>> from symnum.proving.statement import parse_statement
->>> st = parse_statement('''
-... expect: true
-... points A B C
-... A1 = midpoint(B, C)
-... B1 = midpoint(A, C)
-... C1 = midpoint(A, B)
-... G = intersection(line(B, B1), line(C, C1))
-... show collinear(A, G, A1)
-... ''')
+>>> from symnum.proving import corpus_statement, parse_statement
+>>> st = corpus_statement("medians")   # G = BB1 ∩ CC1, show collinear(A, A1, G)
 >>> steps = eliminate(st)
 >>> [(name, str(expr)) for name, expr in steps[:1] + steps[-2:]]
-[('conclusion', '-[A1,G]'), ('B1', '[B,A1]/3 + [C,A1]/3'), ('A1', '0')]
+[('conclusion', '[A1,G]'), ('B1', '-[B,A1]/3 - [C,A1]/3'), ('A1', '0')]
 >>> prove_area(st).status
 'proved'
 

@@ -10,16 +10,8 @@ F(c) is a rational combination of the F(h_j) with odd denominator and matching p
 
 Examples
 --------
->>> from symnum.proving.statement import parse_statement
->>> st = parse_statement('''
-... expect: true
-... points A B C
-... A1 = midpoint(B, C)
-... B1 = midpoint(A, C)
-... C1 = midpoint(A, B)
-... G = intersection(line(B, B1), line(C, C1))
-... show collinear(A, A1, G)
-... ''')
+>>> from symnum.proving import corpus_statement
+>>> st = corpus_statement("medians")   # the medians meet: show collinear(A, A1, G)
 >>> p = prove_binomial(st)
 >>> p.status
 'proved'

@@ -10,15 +10,8 @@ instance in general position (the free points in the unit square, positions on l
 
 Examples
 --------
->>> from symnum.proving.statement import parse_statement
->>> st = parse_statement('''
-... theorem: midline
-... expect: true
-... points A B C
-... M = midpoint(A, B)
-... N = midpoint(A, C)
-... show parallel(M, N, B, C)
-... ''')
+>>> from symnum.proving import corpus_statement
+>>> st = corpus_statement("midline")
 >>> fig = instance(st, rng=0)
 >>> sorted(fig.points), len(fig.highlight_segments)
 (['A', 'B', 'C', 'M', 'N'], 2)

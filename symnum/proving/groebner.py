@@ -10,15 +10,8 @@ or SymPy expressions; they are moved once into the ring of the test — ℚ(u)[z
 
 Examples
 --------
->>> from symnum.proving.statement import parse_statement
->>> st = parse_statement('''
-... theorem: midline
-... expect: true
-... points A B C
-... M = midpoint(A, B)
-... N = midpoint(A, C)
-... show parallel(M, N, B, C)
-... ''')
+>>> from symnum.proving import corpus_statement
+>>> st = corpus_statement("midline")
 >>> prove_groebner(st).status
 'proved'
 """

@@ -5,15 +5,8 @@ Each ``prove_*`` function takes a :class:`~symnum.proving.statement.Statement` a
 
 Examples
 --------
->>> from symnum.proving.statement import parse_statement
->>> st = parse_statement('''
-... theorem: midline
-... expect: true
-... points A B C
-... M = midpoint(A, B)
-... N = midpoint(A, C)
-... show parallel(M, N, B, C)
-... ''')
+>>> from symnum.proving import corpus_statement
+>>> st = corpus_statement("midline")
 >>> prove_wu(st).status, prove_numeric(st).status
 ('proved', 'unknown')
 """

@@ -24,20 +24,15 @@ construction) and :mod:`~symnum.proving.errors`, and every name is importable fr
 
 Examples
 --------
->>> from symnum.proving.statement import parse_statement
->>> st = parse_statement('''
-... expect: true
-... points A B C
-... M = midpoint(B, C)
-... show equal_length(M, B, M, C)
-... ''')
+>>> from symnum.proving import corpus_statement
+>>> st = corpus_statement("parallelogram-opposite-sides")   # D = translate(A, B, C): AB = CD
 >>> m = coordinate_model(st)
 >>> m.ring
-PolyRing(y_M, x_M, y_C, x_C, x_B; ZZ; lex)
+PolyRing(y_D, x_D, y_C, x_C, x_B; ZZ; lex)
 >>> [str(e.poly) for e in m.chain]
-['2*x_M - x_C - x_B', '2*y_M - y_C']
+['x_D - x_C + x_B', 'y_D - y_C']
 >>> m.conclusions
-[2*y_M*y_C + 2*x_M*x_C - 2*x_M*x_B - y_C**2 - x_C**2 + x_B**2]
+[-y_D**2 + 2*y_D*y_C - x_D**2 + 2*x_D*x_C - y_C**2 - x_C**2 + x_B**2]
 """
 
 from symnum.polys.fraction import FracField

@@ -14,13 +14,8 @@ compiled kernels (:mod:`symnum.kernels`: symbolic once, numeric many times):
 
 Examples
 --------
->>> from symnum.proving import parse_statement
->>> st = parse_statement('''
-... expect: true
-... points A B C
-... M = midpoint(B, C)
-... show equal_length(M, B, M, C)
-... ''')
+>>> from symnum.proving import corpus_statement
+>>> st = corpus_statement("midline")
 >>> drift = conclusion_drift(st, sigmas=(1e-6, 1e-3), n=200)
 >>> bool(0.8 < drift["slope"] < 1.2)      # |conclusion| ∝ σ (Bondyfalat 2000, III §1.3)
 True

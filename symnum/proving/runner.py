@@ -14,6 +14,7 @@ Examples
 'proved'
 """
 
+import difflib
 import math
 import multiprocessing
 import resource
@@ -21,6 +22,7 @@ import time
 from importlib import resources
 from pathlib import Path
 
+from .corpora import CorpusNotFoundError
 from .proof import Deadline, Proof, Timeout
 from .statement import load_statement
 
@@ -215,6 +217,38 @@ def corpus_paths():
 def load_corpus():
     """Parsed corpus statements, sorted by file name."""
     return [load_statement(p) for p in corpus_paths()]
+
+
+def corpus_statement(name):
+    """The shipped corpus statement `name` (its file's stem, which is also its ``theorem:`` name), parsed.
+
+    The examples of the proving modules take their statements from here, so that one text of a theorem
+    is the one every method is shown on (the statement language itself is shown in
+    :mod:`~symnum.proving.statement`).
+
+    Raises
+    ------
+    CorpusNotFoundError
+        For a name the corpus does not hold; the message names the closest ones.
+
+    Examples
+    --------
+    >>> st = corpus_statement("midline")
+    >>> st.name, [f"{s.name} = {s.call}" for s in st.steps[3:]], [str(c) for c in st.conclusions]
+    ('midline', ['M = midpoint(A, B)', 'N = midpoint(A, C)'], ['parallel(M, N, B, C)'])
+    >>> corpus_statement("midpoints")
+    Traceback (most recent call last):
+    ...
+    symnum.proving.corpora.CorpusNotFoundError: no corpus statement 'midpoints'; closest: ...
+    """
+    paths = {p.stem: p for p in corpus_paths()}
+    if name not in paths:
+        close = difflib.get_close_matches(str(name), sorted(paths), n=4, cutoff=0.5)
+        hint = f"; closest: {', '.join(close)}" if close else ""
+        raise CorpusNotFoundError(
+            f"no corpus statement {name!r}{hint} (corpus_paths() lists all {len(paths)} in {corpus_dir()})"
+        )
+    return load_statement(paths[name])
 
 
 def run_corpus(methods=METHODS, timeout=DEFAULT_TIMEOUT, statements=None, progress=None, workers=None,

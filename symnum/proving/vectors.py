@@ -15,16 +15,11 @@ built again in a larger field (:func:`vector_model`).
 
 Examples
 --------
->>> from symnum.proving.statement import parse_statement
->>> st = parse_statement('''
-... expect: true
-... points A B C
-... M = midpoint(B, C)
-... show collinear(B, C, M)
-... ''')
+>>> from symnum.proving import corpus_statement
+>>> st = corpus_statement("reflection-equidistant")   # Q = mirror(P, line(A, B)): AP = AQ
 >>> backend, (concl,) = vector_model(st)
->>> backend.to_sympy(backend.rules["M"][("B", 0)]), backend.to_sympy(concl)
-(1/2, [B,C] - [B,M] + [C,M])
+>>> {key: backend.to_sympy(c) for key, c in backend.rules["Q"].items()}, backend.to_sympy(concl)
+({('B', 0): 2*<B,P>/<B,B>, ('P', 0): -1}, <P,P> - <Q,Q>)
 """
 
 from fractions import Fraction

@@ -7,9 +7,10 @@ import pytest
 import sympy
 
 from symnum.polys.triangular import TriangularSet, rank
-from symnum.proving import METHODS, coordinate_model, parse_statement, prove, wu_components
+from symnum.proving import METHODS, coordinate_model, corpus_statement, parse_statement, prove, wu_components
+from symnum.proving.corpora import CorpusNotFoundError
 from symnum.proving.methods import chain_values, evaluate, wu_remainders
-from symnum.proving.runner import load_corpus
+from symnum.proving.runner import corpus_paths, load_corpus
 
 CORPUS = load_corpus()
 TRUE = [s for s in CORPUS if s.expect]
@@ -17,6 +18,21 @@ FALSE = [s for s in CORPUS if not s.expect]
 #: the fastest method of the statements Wu does not prove quickly (none since Wu runs on the exact engine:
 #: segments-on-circle and miquel, once Gröbner's and the area method's, take Wu 0.2 s and 0.05 s)
 FASTEST = {}
+
+
+def test_corpus_statement_is_the_loaded_file_of_that_name():
+    by_name = {st.name: st for st in CORPUS}
+    assert sorted(by_name) == sorted(p.stem for p in corpus_paths())
+    for name in ("midline", "medians", "reflection-equidistant"):
+        st = corpus_statement(name)
+        assert st == by_name[name] and st.path.endswith(f"{name}.thm")
+
+
+def test_corpus_statement_unknown_name_lists_the_closest():
+    with pytest.raises(CorpusNotFoundError, match=r"no corpus statement 'midlin'; closest: midline\b"):
+        corpus_statement("midlin")
+    with pytest.raises(LookupError, match="lists all 96"):
+        corpus_statement("../corpus/midline")
 
 
 @pytest.mark.parametrize("st", TRUE, ids=[s.name for s in TRUE])
