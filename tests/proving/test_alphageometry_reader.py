@@ -110,3 +110,18 @@ def test_binary_and_non_utf8_files(tmp_path, defs):
     latin.write_bytes(b"p\na b = segment a b ? cong a b a b\np\xe9\n")
     with pytest.raises(AGSyntaxError, match="y.txt:3: not UTF-8"):
         read_problems(latin, defs)
+
+
+def test_the_shipped_definitions_are_the_default(defs):
+    from symnum.proving.alphageometry import draw, prepare, translate
+
+    text = "a b c = triangle a b c; m = midpoint m a b; o = circle o a b c ? perp o m a b"
+    p = parse_problem("demo", text)
+    assert p == parse_problem("demo", text, defs)
+    assert draw(p, rng=3).points == draw(p, defs, rng=3).points
+    with_defs, default = translate(p, defs, rng=3), translate(p, rng=3)
+    assert [(s.name, str(s.call)) for s in default.statement.steps] == [
+        (s.name, str(s.call)) for s in with_defs.statement.steps
+    ]
+    assert default.values == with_defs.values
+    assert prepare(p).goal_residual == prepare(p, defs).goal_residual

@@ -31,7 +31,7 @@ def test_corpus_statement_is_the_loaded_file_of_that_name():
 def test_corpus_statement_unknown_name_lists_the_closest():
     with pytest.raises(CorpusNotFoundError, match=r"no corpus statement 'midlin'; closest: midline\b"):
         corpus_statement("midlin")
-    with pytest.raises(LookupError, match="lists all 96"):
+    with pytest.raises(LookupError, match=f"lists all {len(CORPUS)} "):
         corpus_statement("../corpus/midline")
 
 

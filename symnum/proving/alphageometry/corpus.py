@@ -15,12 +15,9 @@ goal swapped so that it fails on the figure) check that no method proves a false
 
 Examples
 --------
->>> from symnum.proving.alphageometry.reader import parse_problem, read_defs
->>> defs = read_defs()
->>> text = "a b c = triangle a b c;"
->>> text += " m = midpoint m a b; n = midpoint n a c ? para m n b c"
->>> p = parse_problem("demo", text, defs)
->>> report = run_ag([prepare(p, defs)], methods=("wu", "area"), timeout=10)
+>>> from symnum.proving.alphageometry import parse_problem
+>>> p = parse_problem("demo", "a b c = triangle a b c; m = midpoint m a b; n = midpoint n a c ? para m n b c")
+>>> report = run_ag([prepare(p)], methods=("wu", "area"), timeout=10)
 >>> [(r["name"], r["methods"]["wu"]["status"], r["methods"]["area"]["status"]) for r in report["statements"]]
 [('demo', 'proved', 'proved')]
 >>> report["summary"]["any"]
@@ -98,9 +95,9 @@ def goal_residual(statement, goal, names):
 
 
 @renamed_keywords(seed="rng")
-def prepare(problem, defs, rng=0, branches=True):
+def prepare(problem, defs=None, rng=0, branches=True):
     """A :class:`Prepared` problem: its figure (drawn from `rng`, a seed or a Generator; ``seed=`` is its
-    deprecated alias), translation and checks."""
+    deprecated alias), translation (with `defs`, default the shipped ``ag:defs``) and checks."""
     out = Prepared(problem)
     try:
         t = translate(problem, defs, rng=rng)

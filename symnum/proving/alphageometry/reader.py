@@ -339,8 +339,10 @@ def parse_goal(text, known, path="<ag>", line=0):
     return goal
 
 
-def parse_problem(name, text, defs, path="<ag>", line=0):
-    """A :class:`Problem` from its statement line (`line`: its line number, for errors)."""
+def parse_problem(name, text, defs=None, path="<ag>", line=0):
+    """A :class:`Problem` from its statement line (`line`: its line number, for errors), its constructions
+    read with `defs` (default: the shipped ``ag:defs``, :func:`read_defs`)."""
+    defs = read_defs() if defs is None else defs
     cur = _at(path, line, text)
     body, sep, goal = text.strip().partition(" ? ")
     if not sep:

@@ -17,14 +17,10 @@ complex numbers is in :mod:`.plane`. Both are importable from here as before.
 
 Examples
 --------
->>> from symnum.proving.alphageometry.reader import parse_problem, read_defs
->>> defs = read_defs()
->>> text = "a b c = triangle a b c;"
->>> text += " m = midpoint m a b; o = circle o a b c ? perp o m a b"
->>> p = parse_problem("demo", text, defs)
->>> fig = draw(p, defs, rng=0)
+>>> from symnum.proving.alphageometry import parse_problem
+>>> fig = draw(parse_problem("demo", "a b c = triangle a b c; m = midpoint m a b ? coll a m b"), rng=0)
 >>> sorted(fig.points), fig.goal_residual < 1e-9
-(['a', 'b', 'c', 'm', 'o'], True)
+(['a', 'b', 'c', 'm'], True)
 """
 
 import cmath
@@ -52,6 +48,7 @@ from .plane import (
     line_circle,
     line_line,
 )
+from .reader import read_defs
 
 #: tolerance of "this point is already in the figure" (relative to the figure's size)
 SAME = 1e-9
@@ -483,16 +480,18 @@ def _fix(z, objs):
 
 
 @renamed_keywords(seed="rng")
-def draw(problem, defs, rng=0, tries=200, goal=True):
+def draw(problem, defs=None, rng=0, tries=200, goal=True):
     """The :class:`Figure` of `problem`: drawn with ``numpy.random.default_rng(rng)`` (a seed or a Generator;
     ``seed=`` is its deprecated alias), again until every precondition holds and (``goal=True``) the goal
-    holds at 1e-9, at most `tries` times.
+    holds at 1e-9, at most `tries` times; the sketches are those of `defs` (default: the shipped
+    ``ag:defs``, :func:`~.reader.read_defs`).
 
     Raises
     ------
     SketchError
         When no draw was accepted (the last reason in the message).
     """
+    defs = read_defs() if defs is None else defs
     seed = None if isinstance(rng, np.random.Generator) else rng  # what the figure can say it was drawn with
     rng = np.random.default_rng(rng)
     last = ""

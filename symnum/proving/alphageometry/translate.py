@@ -29,12 +29,9 @@ tangent points, intersections of a line and a circle without a known common poin
 
 Examples
 --------
->>> from symnum.proving.alphageometry.reader import parse_problem, read_defs
->>> defs = read_defs()
->>> text = "a b c = triangle a b c;"
->>> text += " m = midpoint m a b; o = circle o a b c ? perp o m a b"
->>> p = parse_problem("demo", text, defs)
->>> t = translate(p, defs)
+>>> from symnum.proving.alphageometry import parse_problem
+>>> p = parse_problem("demo", "a b c = triangle a b c; m = midpoint m a b; o = circle o a b c ? perp o m a b")
+>>> t = translate(p)
 >>> [f"{s.name} = {s.call}" for s in t.statement.steps][3:], [str(c) for c in t.statement.conclusions]
 (['m = midpoint(a, b)', 'o = circumcentre(a, b, c)'], ['perpendicular(o, m, a, b)'])
 >>> t.mismatch < 1e-9
@@ -49,6 +46,7 @@ from ..statement import Call, Statement, _check
 from . import sketch as S
 from .constructions import EMITTERS, _clause
 from .emitter import Untranslatable, _Emitter
+from .reader import read_defs
 from .trisection import _angle_frame
 
 #: words our statement language reserves at the start of a line (a point may not take them)
@@ -170,9 +168,10 @@ def _normalise(t):
 
 
 @renamed_keywords(seed="rng")
-def translate(problem, defs, figure=None, rng=0):
+def translate(problem, defs=None, figure=None, rng=0):
     """The :class:`Translation` of `problem` (its figure drawn from `rng`, a seed or a numpy Generator,
-    unless given; ``seed=`` is its deprecated alias).
+    unless given; ``seed=`` is its deprecated alias), its constructions read with `defs` (default: the
+    shipped ``ag:defs``, :func:`~.reader.read_defs`).
 
     Raises
     ------
@@ -181,6 +180,7 @@ def translate(problem, defs, figure=None, rng=0):
     SketchError
         When the statement cannot be fitted to the figure.
     """
+    defs = read_defs() if defs is None else defs
     figure = figure if figure is not None else S.draw(problem, defs, rng=rng)
     names = point_names(problem)
     e = _Emitter(figure, names)
