@@ -249,7 +249,11 @@ def decompose(
         ``scipy.linalg.schur`` per matrix, as in the thesis.
     angle_rule : {"atan2", "thesis"}
         Schur angles: ``atan2(T21 − T12, T11 + T22)``, or the thesis's
-        ``sign(T21) · arccos(round(T11, 3))`` (reproduces its printed values; spec §6).
+        ``sign(T21) · arccos(round(T11, 3))`` (reproduces its printed values; spec §6), read on the
+        half-trace ``(T11 + T22)/2`` so that both engines give it (see :func:`schur_angle`). On a matrix
+        that is not exactly orthogonal the engines' planes differ (eigenplanes of ``(M + Mᵀ)/2`` against
+        LAPACK's invariant ones): their half-traces differ by ``O(‖MᵀM − I‖²/gap)``, which the rounding
+        to 3 decimals makes 0 or a step of ``10⁻³`` in ``cos θ`` (on the printed matrices: B6 and Y4_P1).
     pair_rule : {"threshold", "max", "index"}
         Alg. 2 pair choice: the first pair (index order) whose projected norms reach half the best one;
         the best one; the first nonzero one (the thesis's literal "≠ 0").

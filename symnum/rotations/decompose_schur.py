@@ -33,12 +33,34 @@ def _spare(basis):
 def schur_angle(t, a, b, rule="atan2"):
     """Angle of the 2×2 block of ``T`` at rows/columns ``(a, b)`` (Richard 2011 Alg. 4, spec §6).
 
-    ``"thesis"``: ``sign(T_ba) · arccos(round(T_aa, 3))``, the rule that reproduces every printed Schur
-    angle; ``"atan2"``: ``atan2(T_ba − T_ab, T_aa + T_bb)``, robust near 0 and π.
+    ``"thesis"``: ``sign(T_ba − T_ab) · arccos(round((T_aa + T_bb)/2, 3))``, the rule that reproduces every
+    printed Schur angle; ``"atan2"``: ``atan2(T_ba − T_ab, T_aa + T_bb)``, robust near 0 and π.
+
+    The thesis writes ``sign(T(j+1,j)) · arccos(round(T(j,j), 3))`` on LAPACK's (Matlab's) real Schur form,
+    whose 2×2 blocks are standardised (``dlanv2``: ``T_aa = T_bb``, ``T_ab T_ba < 0``); on such a block the
+    two writings are the same number. Ours reads the half-trace and the skew part, which do not depend on
+    the orthonormal basis chosen in the plane, so the batched engine (whose basis is not standardised) gives
+    the thesis's angle too. ``T_aa`` alone does depend on it when the input is not exactly orthogonal:
+    turning the basis by ``φ`` moves ``T_aa`` by ``ν cos(2φ − φ₀)``, ``ν`` the size of the block's symmetric
+    traceless part, ``O(‖MᵀM − I‖)`` (up to 1.1e-2 rad between the engines on the printed B6).
+
+    Examples
+    --------
+    A rotation by 40° plus a symmetric traceless error of 0.01 (not normal), read in two bases of its
+    plane: ``T_aa`` moves (0.776, then 0.766, the standardised block's), the angle does not.
+
+    >>> c, s = np.cos(np.radians(40)), np.sin(np.radians(40))
+    >>> t = np.array([[c + 0.01, -s], [s, c - 0.01]])
+    >>> g = np.array([[1, -1], [1, 1]]) / np.sqrt(2)
+    >>> [round(float(x[0, 0]), 3) for x in (t, g.T @ t @ g)]
+    [0.776, 0.766]
+    >>> [round(float(np.degrees(schur_angle(x, 0, 1, "thesis"))), 3) for x in (t, g.T @ t @ g)]
+    [40.004, 40.004]
     """
     if rule == "thesis":
-        sign = np.where(t[..., b, a] < 0, -1.0, 1.0)
-        return sign * np.arccos(np.clip(np.round(t[..., a, a], 3), -1.0, 1.0))
+        sign = np.where(t[..., b, a] - t[..., a, b] < 0, -1.0, 1.0)
+        half_trace = (t[..., a, a] + t[..., b, b]) / 2
+        return sign * np.arccos(np.clip(np.round(half_trace, 3), -1.0, 1.0))
     if rule == "atan2":
         return np.arctan2(t[..., b, a] - t[..., a, b], t[..., a, a] + t[..., b, b])
     raise ValueError(f"decompose: angle_rule must be 'atan2' or 'thesis', got {rule!r}")
