@@ -90,6 +90,12 @@ class _Floats:
         return u[0] * v[0] + u[1] * v[1]
 
 
+def _bisector(a, b):
+    """The picture of the perpendicular bisector of the pictures of points `a` and `b`."""
+    (ax, ay), (bx, by) = a[1], b[1]
+    return ("l", ((ax + bx) / 2, (ay + by) / 2), (-(by - ay), bx - ax))
+
+
 class _Reader:
     def __init__(self, text, path):
         self.text, self.path = text, str(path)
@@ -223,54 +229,40 @@ class _Reader:
         call, value = self._line_of(args[1], args[2], line)
         self.add(self.new_name(args[0]), call, "l", value, line)
 
+    def _of_two(self, args, line, command, kinds, construction, kind, value):
+        """``command NAME X Y``: NAME is ``construction(X, Y)``, an object of `kind` whose picture is
+        ``value(x, y)`` on the pictures of X and Y (of `kinds`, two letters of :meth:`ref`)."""
+        self._arity(args, 3, line, command)
+        a, b = self.ref(args[1], line, kinds[0]), self.ref(args[2], line, kinds[1])
+        picture = value(self.num[a], self.num[b])
+        self.add(self.new_name(args[0]), Call(construction, (a, b)), kind, picture, line)
+
     def _circle(self, args, line):
-        self._arity(args, 3, line, "circle")
-        o, a = self.ref(args[1], line, "p"), self.ref(args[2], line, "p")
-        self.add(
-            self.new_name(args[0]), Call("circle", (o, a)), "c", ("c", self.num[o][1], self.num[a][1]), line
-        )
+        self._of_two(args, line, "circle", "pp", "circle", "c", lambda o, a: ("c", o[1], a[1]))
 
     def _med(self, args, line):
-        self._arity(args, 3, line, "med")
-        a, b = self.ref(args[1], line, "p"), self.ref(args[2], line, "p")
-        (ax, ay), (bx, by) = self.num[a][1], self.num[b][1]
-        value = ("l", ((ax + bx) / 2, (ay + by) / 2), (-(by - ay), bx - ax))
-        self.add(self.new_name(args[0]), Call("bisector", (a, b)), "l", value, line)
+        self._of_two(args, line, "med", "pp", "bisector", "l", _bisector)
 
     def _perp(self, args, line):
-        self._arity(args, 3, line, "perp")
-        p, m = self.ref(args[1], line, "p"), self.ref(args[2], line, "l")
-        d = self.num[m][2]
-        self.add(
-            self.new_name(args[0]),
-            Call("perpendicular", (p, m)),
-            "l",
-            ("l", self.num[p][1], (-d[1], d[0])),
-            line,
+        self._of_two(
+            args, line, "perp", "pl", "perpendicular", "l", lambda p, m: ("l", p[1], (-m[2][1], m[2][0]))
         )
 
     def _parallel(self, args, line):
-        self._arity(args, 3, line, "parallel")
-        p, m = self.ref(args[1], line, "p"), self.ref(args[2], line, "l")
-        self.add(
-            self.new_name(args[0]), Call("parallel", (p, m)), "l", ("l", self.num[p][1], self.num[m][2]), line
-        )
+        self._of_two(args, line, "parallel", "pl", "parallel", "l", lambda p, m: ("l", p[1], m[2]))
 
     def _intersec(self, args, line):
-        self._arity(args, 3, line, "intersec")
-        a, b = self.ref(args[1], line, "l"), self.ref(args[2], line, "l")
-        (_, p, u), (_, q, v) = self.num[a], self.num[b]
-        den = _Floats.det(u, v)
-        if abs(den) < 1e-12:
-            raise GclcError(f"intersec {args[1]} {args[2]}: parallel lines in the picture", self.path, line)
-        t = _Floats.det((q[0] - p[0], q[1] - p[1]), v) / den
-        self.add(
-            self.new_name(args[0]),
-            Call("intersection", (a, b)),
-            "p",
-            ("p", (p[0] + t * u[0], p[1] + t * u[1])),
-            line,
-        )
+        def meet(m, n):
+            (_, p, u), (_, q, v) = m, n
+            den = _Floats.det(u, v)
+            if abs(den) < 1e-12:
+                raise GclcError(
+                    f"intersec {args[1]} {args[2]}: parallel lines in the picture", self.path, line
+                )
+            t = _Floats.det((q[0] - p[0], q[1] - p[1]), v) / den
+            return ("p", (p[0] + t * u[0], p[1] + t * u[1]))
+
+        self._of_two(args, line, "intersec", "ll", "intersection", "p", meet)
 
     def gclc_order(self, a, b, plus, minus):
         """``(first, second)`` roots in GCLC's order (its ``get_intersec2``).
