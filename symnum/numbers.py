@@ -17,11 +17,18 @@ What the three former mechanisms needed in common (issue 18, item 4), and so wha
   (exact LU over QQ, mpmath LU, dense or sparse LU: ``solve``, chosen by :func:`matrix_context`).
 - ``symnum.algebra.multivector`` (coefficients that follow the widest operand): the kind of a multivector's
   coefficients (:func:`context_of`), conversion of exact numbers to float or mpmath (``convert``), a zero
-  test (``is_zero``) and a square root that keeps exact data exact (``sqrt``).
+  test relative to a scale (``is_zero(x, scale)``; its contexts ``Exact(simplify=sympy.expand,
+  int_roots=True)``, ``Float(tol=1e-9)``, ``MPMath(tol=1e-9)``) and a square root that keeps exact data
+  exact (``sqrt``).
 - ``symnum.rotations.logexp`` (the rotor exponential and logarithm, Richard 2011 Prop. 3): a zero test with
   a tolerance (``is_zero``, ``tol``), ordering of real values (``size``, ``negative``), the elementary
   functions (``sqrt``, ``cos``, ``sin``, ``acos``, ``atan2``, ``pi``), simplification of exact results
   (``tidy``) and the eigenvalues of a symmetric matrix with their multiplicities (``eig``).
+
+The FLINT rings of the exact engine (:mod:`symnum.polys.ring`) have their coefficient domains' contexts
+:data:`ZZ`, :data:`QQ` and :func:`GF` (``fmpz``, ``fmpq``, ``nmod`` and their matrices): exact conversion
+that refuses what lies outside the domain, square roots of squares only, FLINT's linear solves; ``eig``
+refused (eigenvalues are algebraic numbers). :func:`domain_context` names them as the rings do.
 
 Tolerances: ``FLOAT.tol = 1e-8`` and ``MPMath.tol = 10^(−dps/2)``, about the square root of the unit
 roundoff. Two numeric eigenvalues closer than ``tol`` are taken as one: the error is then ``O(gap)``, and
@@ -41,17 +48,23 @@ Examples
 """
 
 import contextlib
+import functools
+import math
+import numbers
 from fractions import Fraction
 
+import flint
 import mpmath
 import numpy as np
 import sympy
+from flint.utils.flint_exceptions import DomainError as _FlintDomainError
 from sympy.polys.matrices import DomainMatrix
 
 from symnum._sympy import as_sympy
 
-__all__ = ["EXACT", "FLOAT", "MPMATH", "SYMBOLIC", "MPMath", "NumberContext", "context", "context_of",
-           "matrix_context"]  # fmt: skip
+__all__ = ["EXACT", "FLOAT", "MPMATH", "SYMBOLIC", "GF", "QQ", "ZZ", "Exact", "Float", "FlintDomain",
+           "IntegerRing", "MPMath", "NumberContext", "PrimeField", "RationalField", "as_fraction", "context",
+           "context_of", "domain_context", "matrix_context"]  # fmt: skip
 
 _MPNUMBER = mpmath.ctx_mp_python.mpnumeric
 
@@ -72,8 +85,11 @@ class NumberContext:
     -------
     convert(x)
         `x` as a number of the context (expressions with free symbols are kept as they are).
-    is_zero(x), negative(x), size(x)
-        Zero test (within ``tol``), sign, and a value to order real numbers by.
+    is_zero(x, scale=1, anywhere=False)
+        Zero test: ``|x| <= tol · scale`` (a zero `scale` counts as 1) for numbers, everywhere on an array
+        (somewhere with ``anywhere=True``); exactly for exact contexts.
+    negative(x), size(x)
+        Sign, and a value to order real numbers by.
     sqrt(x), cos(x), sin(x), acos(x), atan2(y, x), pi
         The elementary functions (elementwise on float arrays).
     tidy(x)
@@ -102,6 +118,15 @@ class NumberContext:
 class Exact(NumberContext):
     """SymPy numbers: rationals, and the algebraic numbers (radicals) that exact data lead to.
 
+    Parameters
+    ----------
+    simplify : callable, default sympy.simplify
+        What brings an expression to 0 when it is zero (:meth:`is_zero`); ``sympy.expand`` decides it for
+        polynomials in symbols and radicals, as the multivector algebra needs, at a fraction of the cost.
+    int_roots : bool, default False
+        :meth:`sqrt` of an int square is a Python int, and other numbers pass through
+        :func:`symnum._sympy.as_sympy` (the multivector algebra computes with ints and ``Fraction``).
+
     Examples
     --------
     >>> import sympy
@@ -109,14 +134,34 @@ class Exact(NumberContext):
     (1/2, [(3, 1), (1, 1)])
     >>> EXACT.solve(sympy.Matrix([[2, 0], [0, 4]]), sympy.Matrix([1, 1])).T
     Matrix([[1/2, 1/4]])
+    >>> x = sympy.Symbol("x")
+    >>> trig, poly = sympy.sin(x) ** 2 + sympy.cos(x) ** 2 - 1, (x + 1) ** 2 - x**2 - 2 * x - 1
+    >>> EXACT.is_zero(trig), Exact(sympy.expand).is_zero(trig), Exact(sympy.expand).is_zero(poly)
+    (True, False, True)
+    >>> EXACT.sqrt(4), type(Exact(int_roots=True).sqrt(4)).__name__
+    (2, 'int')
     """
 
     name = "exact"
     exact = True
     tol = 0
     pi = sympy.pi
-    sqrt, cos, sin, acos = map(staticmethod, (sympy.sqrt, sympy.cos, sympy.sin, sympy.acos))
-    atan2 = staticmethod(sympy.atan2)
+    cos, sin, acos, atan2 = map(staticmethod, (sympy.cos, sympy.sin, sympy.acos, sympy.atan2))
+
+    def __init__(self, simplify=sympy.simplify, int_roots=False):
+        self._simplify, self._int_roots = simplify, int_roots
+
+    def __repr__(self):
+        if self._simplify is sympy.simplify and not self._int_roots:
+            return self.name.upper()
+        return f"{type(self).__name__}(simplify={self._simplify.__name__}, int_roots={self._int_roots})"
+
+    def sqrt(self, x):
+        """``sympy.sqrt(x)``: exact, a radical when `x` is not a square. With ``int_roots`` the root of an
+        int square is a Python int (callers computing in ints and ``Fraction`` then stay off SymPy)."""
+        if self._int_roots and isinstance(x, int) and x >= 0 and math.isqrt(x) ** 2 == x:
+            return math.isqrt(x)
+        return sympy.sqrt(as_sympy(x)) if self._int_roots else sympy.sqrt(x)
 
     def convert(self, x):
         """`x` as a SymPy number; a float is read as the rational it is (``nsimplify`` would guess)."""
@@ -126,9 +171,10 @@ class Exact(NumberContext):
             return sympy.Rational(float(x))
         return as_sympy(x)
 
-    def is_zero(self, x):
-        """True when `x` simplifies to 0."""
-        return sympy.simplify(x) == 0
+    def is_zero(self, x, scale=1, anywhere=False):
+        """True when `x` simplifies to 0 (with the context's ``simplify``: ``sympy.simplify``, or e.g.
+        ``sympy.expand``, complete for polynomials and much cheaper); `scale` and `anywhere` do not apply."""
+        return self._simplify(x) == 0 if isinstance(x, sympy.Basic) else x == 0
 
     def size(self, x):
         """A float close to the real number `x` (30 digits, then rounded), to order values."""
@@ -174,6 +220,11 @@ class Symbolic(Exact):
 class Float(NumberContext):
     """float64: Python floats, numpy scalars and the arrays of a batch (operations are elementwise).
 
+    Parameters
+    ----------
+    tol : float, default 1e-8
+        The zero threshold (relative to the `scale` of :meth:`is_zero`, and the eigenvalue cluster width).
+
     Examples
     --------
     >>> import numpy as np
@@ -184,8 +235,20 @@ class Float(NumberContext):
     """
 
     name = "float"
-    tol = 1e-8  # ≈ sqrt(eps): see the module doc
     pi = np.pi
+
+    def __init__(self, tol=1e-8):  # ≈ sqrt(eps): see the module doc
+        self.tol = tol
+
+    def __repr__(self):
+        return "FLOAT" if self.tol == 1e-8 else f"Float(tol={self.tol!r})"
+
+    def __eq__(self, other):
+        return isinstance(other, Float) and other.tol == self.tol
+
+    def __hash__(self):
+        return hash(("float", self.tol))
+
     sqrt, cos, sin, acos, atan2 = map(staticmethod, (np.sqrt, np.cos, np.sin, np.arccos, np.arctan2))
 
     def convert(self, x):
@@ -201,9 +264,11 @@ class Float(NumberContext):
             return float(x) if x.is_real else complex(x)
         return x
 
-    def is_zero(self, x):
-        """True when ``|x| <= tol`` (for an array: everywhere)."""
-        return bool(np.all(np.abs(x) <= self.tol))
+    def is_zero(self, x, scale=1, anywhere=False):
+        """True when ``|x| <= tol · scale`` (a zero `scale` counts as 1); for an array everywhere, or
+        somewhere when `anywhere`."""
+        small = np.abs(x) <= self.tol * (scale if scale else 1.0)
+        return bool(np.any(small)) if anywhere else bool(np.all(small))
 
     def size(self, x):
         return x
@@ -233,6 +298,13 @@ class Float(NumberContext):
 class MPMath(NumberContext):
     """mpmath numbers, at ``dps`` decimal digits (None: mpmath's current ``mp.dps``, read at each call).
 
+    Parameters
+    ----------
+    dps : int, optional
+        Decimal digits; None follows ``mpmath.mp.dps``.
+    tol : number, optional
+        The zero threshold; default ``10^(−dps/2)`` (module doc).
+
     Examples
     --------
     >>> ctx = MPMath(dps=30)
@@ -244,19 +316,20 @@ class MPMath(NumberContext):
 
     name = "mpmath"
 
-    def __init__(self, dps=None):
+    def __init__(self, dps=None, tol=None):
         if dps is not None and (not isinstance(dps, int) or dps < 1):
             raise ValueError(f"MPMath: dps must be a positive int or None, got {dps!r}")
-        self._dps = dps
+        self._dps, self._tol = dps, tol
 
     def __repr__(self):
-        return "MPMATH" if self._dps is None else f"MPMath(dps={self._dps})"
+        given = [f"{k}={v!r}" for k, v in (("dps", self._dps), ("tol", self._tol)) if v is not None]
+        return f"MPMath({', '.join(given)})" if given else "MPMATH"
 
     def __eq__(self, other):
-        return isinstance(other, MPMath) and other._dps == self._dps
+        return isinstance(other, MPMath) and (other._dps, other._tol) == (self._dps, self._tol)
 
     def __hash__(self):
-        return hash(("mpmath", self._dps))
+        return hash(("mpmath", self._dps, self._tol))
 
     @property
     def dps(self):
@@ -268,6 +341,8 @@ class MPMath(NumberContext):
 
     @property
     def tol(self):
+        if self._tol is not None:
+            return self._tol
         with self._digits():
             return mpmath.mpf(10) ** (-(self.dps // 2))  # ≈ sqrt(eps): see the module doc
 
@@ -306,9 +381,9 @@ class MPMath(NumberContext):
                 return x if x.free_symbols else mpmath.mpmathify(x.evalf(self.dps + 5))
             return mpmath.mpmathify(x)
 
-    def is_zero(self, x):
-        """True when ``|x| <= tol``."""
-        return abs(x) <= self.tol
+    def is_zero(self, x, scale=1, anywhere=False):
+        """True when ``|x| <= tol · scale`` (a zero `scale` counts as 1; `anywhere` does not apply)."""
+        return abs(x) <= self.tol * (scale if scale else 1)
 
     def size(self, x):
         return x
@@ -328,6 +403,187 @@ class MPMath(NumberContext):
         with self._digits():
             values, _ = mpmath.eigsy(mpmath.matrix(a))
             return _clusters(sorted(values, reverse=True), self.tol)
+
+
+def as_fraction(x):
+    """`x` as a ``Fraction``: ints, Fractions, SymPy and FLINT rationals; ``TypeError`` for anything else
+    (floats included: a FLINT domain holds exact numbers only).
+
+    Examples
+    --------
+    >>> as_fraction(sympy.Rational(-2, 6)), as_fraction(flint.fmpz(3))
+    (Fraction(-1, 3), Fraction(3, 1))
+    """
+    if isinstance(x, sympy.Basic):
+        if not x.is_Rational:
+            raise TypeError(f"{x} is not a rational number")
+        return Fraction(int(x.p), int(x.q))
+    if isinstance(x, flint.fmpq):
+        return Fraction(int(x.p), int(x.q))
+    if isinstance(x, (flint.fmpz, flint.nmod)):
+        return Fraction(int(x))
+    if isinstance(x, bool) or not isinstance(x, numbers.Rational):
+        raise TypeError(f"{x!r} is not an exact rational number")
+    return Fraction(x)
+
+
+class FlintDomain(NumberContext):
+    """The exact coefficient domains of symnum's FLINT rings (:mod:`symnum.polys.ring`): ℤ, ℚ and 𝔽ₚ, their
+    numbers python-flint's ``fmpz``, ``fmpq``, ``nmod`` and their matrices ``fmpz_mat``, ``fmpq_mat``,
+    ``nmod_mat``.
+
+    What exists over the domain and nothing else: exact conversion (a number outside the domain is refused,
+    not rounded), exact square roots (of squares only), linear solves by FLINT. The elementary functions
+    and eigenvalues leave the domain (the eigenvalues of a rational matrix are algebraic numbers): for them
+    :meth:`eig` says to use :data:`EXACT` or :data:`FLOAT`, and ``cos`` & co. are not defined.
+    """
+
+    exact = True
+    tol = 0
+
+    def is_zero(self, x, scale=1, anywhere=False):
+        """True when `x` is 0 (exactly; `scale` and `anywhere` do not apply)."""
+        return x == 0
+
+    def size(self, x):
+        return x
+
+    def sqrt(self, x):
+        """The square root of `x` in the domain; ``ValueError`` when `x` is not a square there."""
+        try:
+            return self.convert(x).sqrt()
+        except _FlintDomainError:
+            raise ValueError(f"sqrt: {x} is not a square in {self!r}") from None
+
+    def eig(self, a):
+        raise ValueError(
+            f"eig: the eigenvalues of a matrix over {self!r} are algebraic numbers, not elements of "
+            f"{self!r}; use EXACT.eig (closed form) or FLOAT.eig"
+        )
+
+    def _matrix(self, *args):
+        return self._matrix_type(*args)
+
+    def matrix(self, rows):
+        """`rows` (a list of rows, or a FLINT matrix) as a matrix of the domain."""
+        if isinstance(rows, self._matrix_type):
+            return rows
+        return self._matrix([[self.convert(v) for v in r] for r in rows])
+
+    def zeros(self, rows, cols):
+        return self._matrix(rows, cols)
+
+    def solve(self, a, b):
+        """``a⁻¹ b`` by FLINT (``ZeroDivisionError`` when `a` is singular); `a`, `b` matrices or lists of
+        rows."""
+        return self.matrix(a).solve(self.matrix(b))
+
+
+class IntegerRing(FlintDomain):
+    """ℤ (``fmpz``); a linear solve is over ℚ, the fraction field (``fmpz_mat.solve``: an ``fmpq_mat``).
+
+    Examples
+    --------
+    >>> ZZ.convert(sympy.Integer(6)), ZZ.sqrt(49), ZZ.solve([[2, 0], [0, 4]], [[1], [1]]).entries()
+    (6, 7, [1/2, 1/4])
+    >>> ZZ.convert(Fraction(1, 2))
+    Traceback (most recent call last):
+    ...
+    ValueError: 1/2 is not an integer (domain ZZ)
+    """
+
+    name = "ZZ"
+    _matrix_type = flint.fmpz_mat
+
+    def convert(self, x):
+        c = as_fraction(x)
+        if c.denominator != 1:
+            raise ValueError(f"{c} is not an integer (domain ZZ)")
+        return flint.fmpz(c.numerator)
+
+
+class RationalField(FlintDomain):
+    """ℚ (``fmpq``).
+
+    Examples
+    --------
+    >>> QQ.convert(Fraction(1, 2)), QQ.sqrt(Fraction(4, 9)), QQ.solve([[2, 1], [1, 1]], [[1], [0]])
+    (1/2, 2/3, [ 1]
+    [-1])
+    >>> QQ.sqrt(2)
+    Traceback (most recent call last):
+    ...
+    ValueError: sqrt: 2 is not a square in QQ
+    """
+
+    name = "QQ"
+    _matrix_type = flint.fmpq_mat
+
+    def convert(self, x):
+        c = as_fraction(x)
+        return flint.fmpq(c.numerator, c.denominator)
+
+
+class PrimeField(FlintDomain):
+    """𝔽ₚ, the integers modulo a prime ``p`` (``nmod``); not ordered (no :meth:`size`).
+
+    Examples
+    --------
+    >>> F = GF(7)
+    >>> F, F.convert(Fraction(1, 2)), F.sqrt(2), F.solve([[2, 0], [0, 4]], [[1], [1]]).entries()
+    (GF(7), 4, 3, [4, 2])
+    """
+
+    _matrix_type = flint.nmod_mat
+
+    def __init__(self, p):
+        if not isinstance(p, numbers.Integral) or not 2 <= p < 2**63 or not flint.fmpz(p).is_prime():
+            raise ValueError(f"GF(p) needs a prime p < 2**63, not {p!r}")
+        self.modulus = int(p)
+        self.name = f"GF({self.modulus})"
+
+    def __eq__(self, other):
+        return isinstance(other, PrimeField) and other.modulus == self.modulus
+
+    def __hash__(self):
+        return hash(("GF", self.modulus))
+
+    def convert(self, x):
+        c = as_fraction(x)
+        if c.denominator % self.modulus == 0:
+            raise ZeroDivisionError(f"{c}: the denominator vanishes in GF({self.modulus})")
+        return flint.nmod(c.numerator, self.modulus) / c.denominator
+
+    def size(self, x):
+        raise ValueError(f"{self!r} is not ordered: its numbers have no size")
+
+    def _matrix(self, *args):
+        return flint.nmod_mat(*args, self.modulus)
+
+
+ZZ, QQ = IntegerRing(), RationalField()
+
+
+@functools.cache
+def GF(p):  # noqa: N802 (the domain's name, as SymPy's GF)
+    """The prime field 𝔽ₚ's context (one per p)."""
+    return PrimeField(p)
+
+
+def domain_context(kind, modulus=None):
+    """The context of a FLINT ring's coefficient domain: ``"ZZ"``, ``"QQ"`` or ``"GF"`` with its `modulus`.
+
+    Examples
+    --------
+    >>> domain_context("QQ"), domain_context("GF", 7)
+    (QQ, GF(7))
+    """
+    if kind == "GF":
+        return GF(modulus)
+    try:
+        return {"ZZ": ZZ, "QQ": QQ}[kind]
+    except KeyError:
+        raise ValueError(f"kind must be 'ZZ', 'QQ' or 'GF' (with a modulus), got {kind!r}") from None
 
 
 def _clusters(values, tol):
@@ -393,17 +649,24 @@ def context_of(values):
 
 
 def matrix_context(m):
-    """The context whose matrices `m` is: a SymPy Matrix is exact, an ``mpmath.matrix`` mpmath, anything
-    else (numpy, SciPy sparse) float. The one place linear algebra looks at a matrix's type.
+    """The context whose matrices `m` is: a SymPy Matrix is exact, an ``mpmath.matrix`` mpmath, a FLINT
+    matrix its domain's (``fmpz_mat`` ZZ, ``fmpq_mat`` QQ, ``nmod_mat`` GF(p)), anything else (numpy, SciPy
+    sparse) float. The one place linear algebra looks at a matrix's type.
 
     Examples
     --------
     >>> import numpy as np
     >>> matrix_context(sympy.eye(2)), matrix_context(mpmath.eye(2)), matrix_context(np.eye(2))
     (EXACT, MPMATH, FLOAT)
+    >>> matrix_context(flint.fmpq_mat(2, 2)), matrix_context(flint.nmod_mat(2, 2, 5))
+    (QQ, GF(5))
     """
     if isinstance(m, sympy.MatrixBase):
         return EXACT
     if isinstance(m, mpmath.matrix):
         return MPMATH
+    if isinstance(m, flint.nmod_mat):
+        return GF(m.modulus())
+    if isinstance(m, (flint.fmpz_mat, flint.fmpq_mat)):
+        return ZZ if isinstance(m, flint.fmpz_mat) else QQ
     return FLOAT

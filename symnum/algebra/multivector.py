@@ -16,7 +16,6 @@ Operators follow the geometric-algebra convention: ``*`` geometric, ``^`` outer 
 sandwich. Bondyfalat writes ∨ for join and ∧ for meet: the reverse of these symbols.
 """
 
-import math
 import numbers
 from fractions import Fraction
 
@@ -25,12 +24,20 @@ import numpy as np
 import sympy
 
 from symnum._sympy import as_sympy
-from symnum.numbers import FLOAT, MPMATH
+from symnum.numbers import Exact, Float, MPMath
 
 from ._tables import bits, popcount
 
 EXACT_TYPES = (int, Fraction, sympy.Basic)
 SCALAR_TYPES = (numbers.Number, sympy.Basic, np.ndarray, np.generic)
+
+# The number contexts of the coefficients (symnum.numbers). Exact coefficients are ints, Fractions and SymPy
+# polynomials in symbols and radicals: zero when their expansion is (complete for polynomials, far cheaper
+# than simplify), and the root of an int square an int. A numeric coefficient is zero below 1e-9 of the
+# operand's scale: relative, as the rounding error of A Ã grows with A.
+_EXACT = Exact(simplify=sympy.expand, int_roots=True)
+_FLOAT = Float(tol=1e-9)
+_MPMATH = MPMath(tol=1e-9)
 
 
 def _batch_shape(values):
@@ -453,15 +460,15 @@ class Multivector:
 
 
 def _widest_context(values):
-    """The number context exact numbers among `values` widen to: ``MPMATH`` when one is an mpmath number,
-    ``FLOAT`` when one is a float or an array, else None (coefficients with free symbols do not count: they
+    """The number context exact numbers among `values` widen to: mpmath when one is an mpmath number,
+    float when one is a float or an array, else None (coefficients with free symbols do not count: they
     stay symbolic, unlike :func:`symnum.numbers.context_of`, for which they make the whole SYMBOLIC)."""
     ctx = None
     for v in values:
         if isinstance(v, mpmath.ctx_mp_python.mpnumeric):
-            return MPMATH
+            return _MPMATH
         if isinstance(v, (float, np.ndarray, np.floating)):
-            ctx = FLOAT
+            ctx = _FLOAT
     return ctx
 
 
@@ -534,17 +541,15 @@ def _reciprocal(s):
 
 
 def _is_zero(v, exact, scale=1.0, elementwise=False):
-    """Exact zero (after sympy expansion) or, for floats, ``|v| <= 1e-9 * scale`` (anywhere: elementwise)."""
+    """The zero test of `v`'s context: exact (after expansion), or ``|v| <= 1e-9 * scale`` for a number (for
+    an array everywhere, or somewhere when `elementwise`)."""
     if exact or isinstance(v, EXACT_TYPES):
-        return (sympy.expand(v) == 0) if isinstance(v, sympy.Basic) else v == 0
-    small = np.abs(v) <= 1e-9 * (scale if scale else 1.0)
-    return bool(np.any(small)) if elementwise else bool(np.all(small))
+        return _EXACT.is_zero(v)
+    ctx = _MPMATH if isinstance(v, mpmath.ctx_mp_python.mpnumeric) else _FLOAT
+    return bool(ctx.is_zero(v, scale, anywhere=elementwise))
 
 
 def isqrt_exact(s):
-    """``sqrt`` keeping exact rationals exact (sympy), floats and arrays numeric."""
-    if isinstance(s, (np.ndarray, float)):
-        return np.sqrt(s)
-    if isinstance(s, int) and s >= 0 and math.isqrt(s) ** 2 == s:
-        return math.isqrt(s)
-    return sympy.sqrt(as_sympy(s))
+    """``sqrt`` keeping exact rationals exact (sympy; the root of an int square an int), floats and arrays
+    numeric (their context's ``sqrt``)."""
+    return (_FLOAT if isinstance(s, (np.ndarray, float)) else _EXACT).sqrt(s)

@@ -40,10 +40,12 @@ import functools
 import math
 import re
 from fractions import Fraction
-from numbers import Integral, Rational
+from numbers import Integral
 
 import flint
 import sympy
+
+from symnum.numbers import as_fraction, domain_context
 
 # the errors, the raw FLINT helpers and the SymPy conversions were defined here: importable from here still
 from .convert import _Converter, _format, _mono, _sympy_number  # noqa: F401
@@ -150,8 +152,10 @@ class PolyRing:
                 raise ValueError("a ring with parameters supports only the lex order")
             self.kind = "QQ(u)"
             self.ctx = _context("ZZ", self.names + self.param_names, "lex", None)
+            self.number_context = None  # ℚ(u) has no number context (no FLINT matrices over it)
         else:
             self.ctx = _context(self.kind, self.names, self.order, self.modulus)
+            self.number_context = domain_context(self.kind, self.modulus)
         self.nvars = len(self.names)
         self._index = {n: i for i, n in enumerate(self.names + self.param_names)}
         for s, n in zip(self.symbols + self.param_symbols, self.names + self.param_names, strict=True):
@@ -225,27 +229,15 @@ class PolyRing:
         raise UnknownVariableError(f"{g} is not a variable of {self!r}")
 
     def number(self, c):
-        """A coefficient of the domain as a FLINT number (ints, Fractions, SymPy rationals)."""
-        if isinstance(c, sympy.Basic):
-            if not c.is_Rational:
-                raise NotPolynomialError(f"{c} is not a rational number")
-            c = Fraction(int(c.p), int(c.q))
-        if isinstance(c, (flint.fmpz, flint.fmpq, flint.nmod)):
-            c = Fraction(int(c.p), int(c.q)) if isinstance(c, flint.fmpq) else int(c)
-        if isinstance(c, bool) or not isinstance(c, Rational):
-            raise NotPolynomialError(f"{c!r} is not an exact rational number")
-        c = Fraction(c)
-        if self.kind == "ZZ" and c.denominator != 1:
-            raise RingError(f"{c} is not an integer (domain ZZ)")
-        if self.kind == "GF":
-            if c.denominator % self.modulus == 0:
-                raise ZeroDivisionError(f"{c}: the denominator vanishes in GF({self.modulus})")
-            return flint.nmod(c.numerator, self.modulus) / c.denominator
-        if self.kind == "QQ":
-            return flint.fmpq(c.numerator, c.denominator)
-        if self.kind == "ZZ":
-            return flint.fmpz(c.numerator)
-        return c  # QQ(u): the denominator is kept apart by the caller
+        """A coefficient of the domain as a FLINT number (ints, Fractions, SymPy and FLINT rationals), by the
+        domain's context (:attr:`number_context`); over ℚ(u) a ``Fraction``, whose denominator the caller
+        keeps apart."""
+        try:
+            return self.number_context.convert(c) if self.number_context else as_fraction(c)
+        except TypeError as err:
+            raise NotPolynomialError(str(err)) from None
+        except ValueError as err:  # a rational outside the domain (1/2 in ZZ)
+            raise RingError(str(err)) from None
 
     def constant(self, c):
         c = self.number(c)
