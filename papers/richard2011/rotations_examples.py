@@ -124,7 +124,7 @@ def six_d_checks(ctx):
     from symnum.rotations.experiments import mean_vector_error, positive_unit_vectors
 
     out = {}
-    d4 = decompose(ex.example_4(), "schur")
+    d4 = decompose(ex.rotation_6d_overlapping_planes(), "schur")
     out["example4_angles"] = np.sort(np.abs(d4.degrees[:2]))[::-1]
     ds, dg = _schur(ex.B6), _ga(ex.B6)
     out["6d_schur_angles"] = np.sort(ds.degrees)

@@ -11,7 +11,8 @@
 - Rotor exponential and logarithm of any bivector (ch. 1 §1.2 Prop. 3, the invariant decomposition), exact,
   mpmath or float: :func:`bivector_split`, :func:`rotor_exp`, :func:`rotor_log`.
 - Baselines (ch. 1 §2): :mod:`symnum.rotations.baselines` (``aragon``, ``fontijne``, ``perwass``, ``dorst``,
-  ``kabsch``, ``cheng1``, ``cheng2``, ``invariant_split_rotation`` — clifford's rotor_split re-implemented).
+  ``kabsch``, ``cheng_swing_twist``, ``cheng_longitude_latitude``, ``invariant_split_rotation`` —
+  clifford's rotor_split re-implemented).
 - The thesis's worked examples as data: :mod:`symnum.rotations.examples`.
 - Experiments (ch. 3): :mod:`symnum.rotations.experiments` (noise models, criteria, sweep tasks).
 - Generalized perpendicular bisector (ch. 3 §6): :mod:`symnum.rotations.bisector` (membership, generalized

@@ -5,8 +5,8 @@
 - :func:`perwass`: the versor as a null vector of ``G_R(a) − G_L(b)`` (Perwass 2002, (1.24)–(1.27)).
 - :func:`dorst`: the versor from exact data by the binomial system (Dorst 2009, (1.28)).
 - :func:`kabsch`: the SVD (Watson's initialisation, Kabsch form), the least-squares rotation.
-- :func:`cheng1`, :func:`cheng2`: the two 3D clinical methods of Cheng (2000, 2004): swing and twist,
-  longitude and latitude changes.
+- :func:`cheng_swing_twist`, :func:`cheng_longitude_latitude`: the two 3D clinical methods of Cheng
+  (2000, 2004; the thesis's "Cheng 1" and "Cheng 2"): swing and twist, longitude and latitude changes.
 - :func:`invariant_split_rotation`: the invariant decomposition by rotor split (Roelfs & De Keninck), a
   re-implementation of ``clifford.invariant_decomposition.rotor_split``, which no PyPI release contains.
 """
@@ -16,6 +16,7 @@ from math import comb
 
 import numpy as np
 
+from symnum._compat import deprecated_alias
 from symnum.algebra import Algebra
 
 
@@ -249,8 +250,8 @@ def _signed_angle(u, v, axis):
     return np.arctan2(np.sum(np.cross(u, v) * axis, -1), np.sum(u * v, -1))
 
 
-def cheng1(n1, n2, x1, x3):
-    """Cheng's first method (Cheng, Nicol, Paul 2000; Richard 2011 ch. 1 §2, spec §3.1): swing and twist.
+def cheng_swing_twist(n1, n2, x1, x3):
+    """Swing and twist, Cheng's first method (Cheng, Nicol, Paul 2000; Richard 2011 ch. 1 §2, spec §3.1).
 
     A limb moves from the unit direction ``n1`` to ``n2``: a swing by ``θ = arccos(n1·n2)`` about
     ``n = n1 × n2 / ‖n1 × n2‖``, then an axial rotation (twist) by ``φ`` about ``n2``. ``φ`` is the angle
@@ -270,7 +271,7 @@ def cheng1(n1, n2, x1, x3):
 
     Examples
     --------
-    >>> theta, axis, phi, m = cheng1([0, 0, 1.0], [1.0, 0, 0], [1.0, 0, 0], [0, 1.0, 0])
+    >>> theta, axis, phi, m = cheng_swing_twist([0, 0, 1.0], [1.0, 0, 0], [1.0, 0, 0], [0, 1.0, 0])
     >>> np.degrees([theta, phi]).round(6), axis
     (array([90., 90.]), array([0., 1., 0.]))
     >>> bool(np.allclose(m @ [0, 0, 1], [1, 0, 0]) and np.allclose(m @ [1, 0, 0], [0, 1, 0]))
@@ -280,7 +281,7 @@ def cheng1(n1, n2, x1, x3):
     cross = np.cross(n1, n2)
     norm = np.linalg.norm(cross, axis=-1, keepdims=True)
     if np.any(norm < 1e-12):
-        raise ValueError("cheng1: n1 and n2 are parallel, the swing axis n1 × n2 is undefined")
+        raise ValueError("cheng_swing_twist: n1 and n2 are parallel, the swing axis n1 × n2 is undefined")
     axis = cross / norm
     theta = np.arccos(np.clip(np.sum(n1 * n2, -1), -1.0, 1.0))
     swing = rodrigues(axis, theta)
@@ -289,8 +290,8 @@ def cheng1(n1, n2, x1, x3):
     return theta, axis, phi, rodrigues(n2, phi) @ swing
 
 
-def cheng2(a, b):
-    """Cheng's second method (Cheng 2004; Richard 2011 ch. 1 §2, spec §3.2): spherical coordinates.
+def cheng_longitude_latitude(a, b):
+    """Longitude and latitude changes, Cheng's second method (Cheng 2004; Richard 2011 ch. 1 §2, spec §3.2).
 
     ``a = (cos β1, sin β1 cos α1, sin β1 sin α1)`` and ``b`` likewise: longitudes ``α_i`` about the X axis,
     latitudes ``β_i`` (polar angle from X). The motion ``a → b`` is a longitude change ``α = α2 − α1``
@@ -308,7 +309,7 @@ def cheng2(a, b):
     --------
     >>> a = np.array([np.cos(0.4), np.sin(0.4) * np.cos(0.3), np.sin(0.4) * np.sin(0.3)])
     >>> b = np.array([np.cos(1.1), np.sin(1.1) * np.cos(1.0), np.sin(1.1) * np.sin(1.0)])
-    >>> alpha, beta, r1, r2 = cheng2(a, b)
+    >>> alpha, beta, r1, r2 = cheng_longitude_latitude(a, b)
     >>> round(float(alpha), 6), round(float(beta), 6), bool(np.allclose(r1 @ a, b) and np.allclose(r1, r2))
     (0.7, 0.7, True)
     """
@@ -323,6 +324,11 @@ def cheng2(a, b):
     r1 = rodrigues(meridian(alpha2), beta) @ rodrigues(x, alpha)
     r2 = rodrigues(x, alpha) @ rodrigues(meridian(alpha1), beta)
     return alpha, beta, r1, r2
+
+
+# The literature-numbered names (issue 18, item 5), importable where they were documented, with a warning.
+cheng1 = deprecated_alias(cheng_swing_twist, "cheng1")
+cheng2 = deprecated_alias(cheng_longitude_latitude, "cheng2")
 
 
 def _spherical(v):

@@ -5,6 +5,8 @@ Images are columns (``Y = [y_1 … y_n]``). Used by ``papers/richard2011/example
 
 import numpy as np
 
+from symnum._compat import deprecated_alias
+
 
 def _cols(*columns):
     return np.array(columns, float).T
@@ -82,8 +84,19 @@ CLOUD_Y = np.array([
 ])  # fmt: skip
 
 
-def example_4():
-    """§8.5 Example 4 (Theorem 6): R = R_{e2∧e4}(73°) R_{e3∧e5}(272°) R_{e3∧e4}(23°), active, 6D."""
+def rotation_6d_overlapping_planes():
+    """A 6D rotation built in planes that are not completely orthogonal (Richard 2011 §8.5, Example 4).
+
+    ``R = R_{e2∧e4}(73°) R_{e3∧e5}(272°) R_{e3∧e4}(23°)``, active: ``e3∧e5`` and ``e3∧e4`` share ``e3``. By
+    Theorem 6 it is still a product of planar rotations in ``⌊6/2⌋ = 3`` completely orthogonal planes,
+    which :func:`~symnum.rotations.decompose` finds.
+
+    Examples
+    --------
+    >>> r = rotation_6d_overlapping_planes()
+    >>> bool(np.allclose(r.T @ r, np.eye(6))), round(float(np.linalg.det(r)), 12)
+    (True, 1.0)
+    """
     from .decompose import plane_rotation
 
     e = np.eye(6)
@@ -98,3 +111,7 @@ def rotation_6d():
     e = np.eye(6)
     r = plane_rotation(e[0], e[4], np.radians(33)) @ plane_rotation(e[2], e[5], np.radians(34))
     return r @ plane_rotation(e[1], e[3], np.radians(60))
+
+
+# The thesis-numbered name (issue 18, item 5), importable where it was documented, with a DeprecationWarning.
+example_4 = deprecated_alias(rotation_6d_overlapping_planes, "example_4")

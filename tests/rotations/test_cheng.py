@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from symnum.rotations import random_rotations
-from symnum.rotations.baselines import cheng1, cheng2, rodrigues
+from symnum.rotations.baselines import cheng_longitude_latitude, cheng_swing_twist, rodrigues
 
 
 def _unit(v):
@@ -21,13 +21,13 @@ def test_rodrigues_matches_the_axis_angle_conversion():
     assert np.abs(ours - ref).max() < 1e-14
 
 
-def test_cheng1_recovers_the_rotation_from_a_limb_direction_and_a_body_axis():
+def test_cheng_swing_twist_recovers_the_rotation_from_a_limb_direction_and_a_body_axis():
     rng = np.random.default_rng(1)
     r = random_rotations(3, 200, rng)
     n1 = _unit(rng.normal(size=(200, 3)))
     x1 = _unit(np.cross(n1, rng.normal(size=(200, 3))))  # a body axis orthogonal to the limb
     n2, x3 = np.einsum("bij,bj->bi", r, n1), np.einsum("bij,bj->bi", r, x1)
-    theta, axis, phi, m = cheng1(n1, n2, x1, x3)
+    theta, axis, phi, m = cheng_swing_twist(n1, n2, x1, x3)
     assert np.abs(m - r).max() < 1e-12
     assert np.allclose(np.cos(theta), np.sum(n1 * n2, -1), atol=1e-14)
     assert np.allclose(np.sum(axis * n1, -1), 0, atol=1e-14) and np.allclose(
@@ -40,12 +40,12 @@ def test_cheng1_recovers_the_rotation_from_a_limb_direction_and_a_body_axis():
     assert np.median(np.linalg.norm(twist @ swing - swing @ twist, axis=(-2, -1))) > 0.1
 
 
-def test_cheng1_rejects_a_limb_that_does_not_move():
+def test_cheng_swing_twist_rejects_a_limb_that_does_not_move():
     with pytest.raises(ValueError, match="parallel"):
-        cheng1([0, 0, 1.0], [0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0])
+        cheng_swing_twist([0, 0, 1.0], [0, 0, 1.0], [1.0, 0, 0], [0, 1.0, 0])
 
 
-def test_cheng2_both_orders_give_the_same_rotation():
+def test_cheng_longitude_latitude_both_orders_give_the_same_rotation():
     rng = np.random.default_rng(2)
     lon = rng.uniform(-np.pi, np.pi, size=(100, 2))
     lat = rng.uniform(0.05, np.pi - 0.05, size=(100, 2))
@@ -55,7 +55,7 @@ def test_cheng2_both_orders_give_the_same_rotation():
                          np.sin(lat[:, i]) * np.sin(lon[:, i])], -1)  # fmt: skip
 
     a, b = point(0), point(1)
-    alpha, beta, r1, r2 = cheng2(a, b)
+    alpha, beta, r1, r2 = cheng_longitude_latitude(a, b)
     assert np.allclose(alpha, lon[:, 1] - lon[:, 0], atol=1e-12)
     assert np.allclose(beta, lat[:, 1] - lat[:, 0], atol=1e-12)
     assert np.abs(np.einsum("bij,bj->bi", r1, a) - b).max() < 1e-12

@@ -82,7 +82,7 @@ def test_the_engines_half_traces_agree_to_second_order(m):
     full = (db.count == n // 2) & (ds.count == n // 2)  # a plane of angle ~0 may be padding in one engine
     hb, hs = np.sort(half_traces(m, db), -1)[full], np.sort(half_traces(m, ds), -1)[full]
     eps = epsilon(m)[full][:, None]
-    # constant 0.25: the largest ratio measured on 2400 seeded noisy Haar rotations (n = 3..10) is 0.06
+    # constant 0.25: the largest ratio measured on 2400 seeded noisy Haar rotations (n = 3, 4, 6, 8) is 0.06
     assert np.all(np.abs(hb - hs) <= 0.25 * eps**2 / cosine_gap(hs, n) + 1e-13)
 
 

@@ -65,8 +65,8 @@ def test_check_5_lemma_1_counterexample():
     assert abs(np.linalg.det(np.stack([x, rot @ x, rot @ z])) + 0.396) < 5e-4
 
 
-def test_check_6_example_4():
-    d = decompose(ex.example_4(), "schur")
+def test_check_6_example_4_overlapping_planes():
+    d = decompose(ex.rotation_6d_overlapping_planes(), "schur")
     assert np.allclose(np.abs(d.degrees[:2]), [94.394, 66.991], atol=5e-4)
     printed = np.array([[0, 0, 0, 0, 0, 0.045, 0.220, -0.401, 0, 0.434, -0.760, 0, 0.155, 0, 0],
                         [0, 0, 0, 0, 0, 0.155, 0.760, 0.433, 0, -0.401, -0.220, 0, 0.045, 0, 0]])  # fmt: skip
