@@ -130,6 +130,16 @@ def _design(h1, h2):
     return np.einsum("...ni,...nj->...nij", h2, h1).reshape(h1.shape[:-1] + (9,))
 
 
+def _normalised_solutions(x1, x2):
+    """Hartley's normalisers T1, T2 of the matches and the right singular vectors of the design matrix in the
+    normalised pixels (rows of vh, the least-squares solutions f last): F = T2ᵀ f T1."""
+    x1, x2 = np.asarray(x1, dtype=float), np.asarray(x2, dtype=float)
+    T1, T2 = hartley_normaliser(x1), hartley_normaliser(x2)
+    h1 = np.einsum("...ij,...nj->...ni", T1, _homogeneous(x1))
+    h2 = np.einsum("...ij,...nj->...ni", T2, _homogeneous(x2))
+    return T1, T2, np.linalg.svd(_design(h1, h2))[2]
+
+
 def eight_point(x1, x2):
     """ "Svd" of Table 2.2: normalised linear least squares, then the nearest rank-2 matrix.
 
@@ -151,11 +161,8 @@ def eight_point(x1, x2):
     >>> bool(np.allclose(F, fundamental_from_projections(P[0], P[1]), rtol=1e-8, atol=1e-14))
     True
     """
-    x1, x2 = np.asarray(x1, dtype=float), np.asarray(x2, dtype=float)
-    T1, T2 = hartley_normaliser(x1), hartley_normaliser(x2)
-    h1 = np.einsum("...ij,...nj->...ni", T1, _homogeneous(x1))
-    h2 = np.einsum("...ij,...nj->...ni", T2, _homogeneous(x2))
-    f = np.linalg.svd(_design(h1, h2))[2][..., -1, :].reshape(x1.shape[:-2] + (3, 3))
+    T1, T2, vh = _normalised_solutions(x1, x2)
+    f = vh[..., -1, :].reshape(vh.shape[:-2] + (3, 3))
     u, s, vh = np.linalg.svd(f)
     s[..., 2] = 0
     f = u @ (s[..., :, None] * vh)
@@ -183,11 +190,7 @@ def seven_point(x1, x2, solver="bezout"):
     >>> any(np.allclose(F, F0, rtol=1e-6, atol=1e-12) for F in Fs)
     True
     """
-    x1, x2 = np.asarray(x1, dtype=float), np.asarray(x2, dtype=float)
-    T1, T2 = hartley_normaliser(x1), hartley_normaliser(x2)
-    h1 = _homogeneous(x1) @ T1.T
-    h2 = _homogeneous(x2) @ T2.T
-    vh = np.linalg.svd(_design(h1, h2), full_matrices=True)[2]
+    T1, T2, vh = _normalised_solutions(x1, x2)
     f1, f2 = vh[-1].reshape(3, 3), vh[-2].reshape(3, 3)
     # det(f1 + λ f2) is a cubic: fit it exactly from four values.
     lams = np.array([-1.0, 0.0, 1.0, 2.0])

@@ -160,24 +160,26 @@ FORMS = {
 
 
 # The thesis-numbered names these functions had (issue 18, item 5): importable here, where they were
-# documented, with a DeprecationWarning; the thesis's numbers are in each docstring and under papers/.
-corollary3 = deprecated_alias(vertical_plane_parallelism, "corollary3")
-corollary3_rows = deprecated_alias(vertical_plane_parallelism_rows, "corollary3_rows")
-eq34 = deprecated_alias(vertical_plane_orthogonality, "eq34")
-eq34_rows = deprecated_alias(vertical_plane_orthogonality_rows, "eq34_rows")
-eq35 = deprecated_alias(horizontal_plane_orthogonality, "eq35")
-eq37 = deprecated_alias(horizontal_plane_parallelism, "eq37")
-eq37_rows = deprecated_alias(horizontal_plane_parallelism_rows, "eq37_rows")
-eq44 = deprecated_alias(generic_vertical_plane_orthogonality, "eq44")
-eq44_rows = deprecated_alias(generic_vertical_plane_orthogonality_rows, "eq44_rows")
-eq45 = deprecated_alias(generic_horizontal_plane_orthogonality, "eq45")
-eq46 = deprecated_alias(generic_horizontal_plane_parallelism, "eq46")
-eq46_rows = deprecated_alias(generic_horizontal_plane_parallelism_rows, "eq46_rows")
-bilinear_41 = deprecated_alias(match_bilinear_form, "bilinear_41")
-_DEPRECATED = (corollary3, corollary3_rows, eq34, eq34_rows, eq35, eq37, eq37_rows, eq44, eq44_rows, eq45,
-               eq46, eq46_rows, bilinear_41)  # fmt: skip
+# documented, as deprecated aliases (a DeprecationWarning naming the new one); the thesis's numbers are in
+# each docstring and under papers/.
+_RENAMED = {
+    "corollary3": vertical_plane_parallelism,
+    "corollary3_rows": vertical_plane_parallelism_rows,
+    "eq34": vertical_plane_orthogonality,
+    "eq34_rows": vertical_plane_orthogonality_rows,
+    "eq35": horizontal_plane_orthogonality,
+    "eq37": horizontal_plane_parallelism,
+    "eq37_rows": horizontal_plane_parallelism_rows,
+    "eq44": generic_vertical_plane_orthogonality,
+    "eq44_rows": generic_vertical_plane_orthogonality_rows,
+    "eq45": generic_horizontal_plane_orthogonality,
+    "eq46": generic_horizontal_plane_parallelism,
+    "eq46_rows": generic_horizontal_plane_parallelism_rows,
+    "bilinear_41": match_bilinear_form,
+}
+globals().update({old: deprecated_alias(new, old) for old, new in _RENAMED.items()})
 # The old FORMS keys, still read by symbolic_form (with a DeprecationWarning).
-_DEPRECATED_FORMS = {alias.__name__: alias.__wrapped__.__name__ for alias in _DEPRECATED} | {
+_DEPRECATED_FORMS = {old: new.__name__ for old, new in _RENAMED.items()} | {
     "eq46_printed": "generic_horizontal_plane_parallelism_printed"
 }
 

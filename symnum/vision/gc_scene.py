@@ -78,6 +78,25 @@ class Scene:
         line = fit_line(xz)
         return np.array([line[0], 0.0, line[1], line[2]])
 
+    def image_line(self, k, a, b):
+        """The exact image in camera `k` of the line through the true points `a` and `b` (synthetic scenes).
+
+        u = P_k A × P_k B, so ⟨u, m⟩ = |P_k A, P_k B, m| (spec part2-3 §2): the noiseless line, for checking
+        the calibration equations on exact data.
+
+        Examples
+        --------
+        >>> s = mire_scene()
+        >>> u = s.image_line(0, 1, 2)
+        >>> P, A = s.cameras[0], [*s.points[1], 1.0]
+        >>> bool(abs(u @ (P @ A)) < 1e-9 * np.linalg.norm(u) * np.linalg.norm(P @ A))
+        True
+        """
+        if self.cameras is None or self.points is None:
+            raise ValueError("image_line: the scene has no true cameras and points (only synthetic ones do)")
+        P = self.cameras[k]
+        return np.cross(P @ [*self.points[a], 1], P @ [*self.points[b], 1])
+
 
 @dataclass
 class Calibration:

@@ -58,8 +58,6 @@ def fundamental_from_f(p2, f):
     >>> F[1].tolist()
     [0.0, 0.0, 0.0]
     """
-    from symnum.vision.epipolar import skew
-
     return skew(p2) @ np.asarray(f, dtype=float)
 
 

@@ -1,13 +1,80 @@
 """The calibration equations (3.4)–(3.7) and (4.4)–(4.6) of Part II (Bondyfalat 2000) on structured cameras,
 and their rows (coefficients in the unknowns each docstring names), as batched kernels.
+
+Each equation is one SymPy expression in the unknowns of its camera family — (λ, μ_1, μ_3) for the camera
+of Prop. 43, (l_1, l_3) for the generic camera (4.3) — compiled at given unknowns (stacked on the last axis of
+one argument) and, when it is linear in them, as its rows: one ``_equation`` and one ``_equation_rows`` each.
+
+Examples
+--------
+Camera 0 of the mire (§5.1) in the form of Prop. 43, and as camera A of (4.3) (x = (0, 1, 0, 0),
+l_i = μ_i / λ): each equation vanishes on two lines in its relation, not on two others.
+
+>>> from symnum.vision import gc_calibrate, gc_constraints as gc
+>>> s = gc_calibrate.mire_scene()
+>>> B, (lam, mu1, mu3, _) = gc.four_parameter_decomposition(s.cameras[0])
+>>> face1, x, l1, l3 = [1.0, 0, 0, 0], [0.0, 1, 0, 0], mu1 / lam, mu3 / lam  # face 1 is the plane X = 0
+>>> equations = {
+...     "(3.4)": lambda u, v: vertical_plane_orthogonality(B, face1, u, v, lam, mu1, mu3),
+...     "(3.5)": lambda u, v: horizontal_plane_orthogonality(B, u, v, lam, mu1, mu3),
+...     "(3.7)": lambda u, v: horizontal_plane_parallelism(B, u, v, lam, mu1, mu3),
+...     "(4.4)": lambda u, v: generic_vertical_plane_orthogonality(B, face1, u, x, l1, l3),
+...     "(4.5)": lambda u, v: generic_horizontal_plane_orthogonality(B, u, v, x, l1, l3),
+...     "(4.6)": lambda u, v: generic_horizontal_plane_parallelism(B, u, v, x, l1, l3),
+... }
+>>> # (segments in the relation, segments not in it), as pairs of point ids
+>>> orthogonal_in_face1 = [((1, 2), (1, 9)), ((1, 10), (1, 9))]  # a row and a column; an oblique line
+>>> orthogonal_horizontal = [((1, 2), (65, 66)), ((1, 2), (65, 74))]  # rows of the two faces at one height
+>>> parallel_horizontal = [((1, 66), (9, 74)), ((1, 66), (1, 74))]  # across the faces
+>>> cases = dict(zip(equations, [orthogonal_in_face1, orthogonal_horizontal, parallel_horizontal] * 2))
+>>> def vanishes(name):
+...     value, reference = (equations[name](s.image_line(0, *a), s.image_line(0, *b)) for a, b in cases[name])
+...     return bool(abs(value) < 1e-12 * abs(reference))
+>>> {name: vanishes(name) for name in equations}
+{'(3.4)': True, '(3.5)': True, '(3.7)': True, '(4.4)': True, '(4.5)': True, '(4.6)': True}
 """
 
 import functools
+from typing import NamedTuple
 
 import numpy as np
 import sympy
 
 from .gc_symbols import L_PAR, LAM, MU1, MU3, PI, X_CONST, B, U, V, _cols, _dot, _form, _linear_rows
+
+L1, L3 = L_PAR[0], L_PAR[2]
+
+
+class _Unknowns(NamedTuple):
+    """The unknowns of a camera family: the argument that carries them, and the form of their rows."""
+
+    name: str
+    symbols: tuple
+    affine: bool  # the rows start with the constant term (the Prop. 43 equations are homogeneous: none)
+
+    def stack(self, *values):
+        """The unknowns' values, broadcast and stacked on a last axis (the kernel's `name` argument)."""
+        return np.stack(np.broadcast_arrays(*(np.asarray(t, dtype=float) for t in values)), -1)
+
+    def rows(self, expr):
+        rows = _linear_rows(expr, self.symbols)
+        return rows if self.affine else rows[1:]
+
+
+_PROP_43 = _Unknowns("lam", (LAM, MU1, MU3), affine=False)
+_GENERIC = _Unknowns("l", (L1, L3), affine=True)
+_LINES = [("B", B), ("u", U), ("v", V)]
+_PLANE_LINE = [("B", B), ("plane", PI), ("u", U)]
+
+
+def _equation(expr, inputs, unknowns):
+    """The kernel of `expr()` on `inputs`, then the stacked `unknowns` (compiled on first use)."""
+    return _form(lambda: (expr(), [*inputs, (unknowns.name, sympy.Matrix(unknowns.symbols))]))
+
+
+def _equation_rows(expr, inputs, unknowns):
+    """The kernel of the rows of `expr()` in `unknowns`, on `inputs` (compiled on first use)."""
+    return _form(lambda: (unknowns.rows(expr()), inputs))
 
 
 def _p0_dots(w):
@@ -15,17 +82,20 @@ def _p0_dots(w):
     return _dot(w, c[0]), _dot(w, c[1]), _dot(w, c[2])
 
 
-def _vertical_plane_orthogonality_expr(u):
+def _vertical_plane_orthogonality_expr():
     c = _cols(B)
-    return LAM * _dot(u, PI[2] * c[0] - PI[0] * c[2]) + (PI[2] * MU1 - PI[0] * MU3) * _dot(u, c[1])
+    return LAM * _dot(U, PI[2] * c[0] - PI[0] * c[2]) + (PI[2] * MU1 - PI[0] * MU3) * _dot(U, c[1])
 
 
-@_form
-def _vertical_plane_orthogonality():
+def _vertical_plane_orthogonality_factored():
     c = _cols(B)
-    factor = _dot(V, PI[2] * c[0] - PI[0] * c[2])
-    inputs = [("B", B), ("plane", PI), ("u", U), ("v", V), ("lam", sympy.Matrix([LAM, MU1, MU3]))]
-    return factor * _vertical_plane_orthogonality_expr(U), inputs
+    return _dot(V, PI[2] * c[0] - PI[0] * c[2]) * _vertical_plane_orthogonality_expr()
+
+
+_vertical_plane_orthogonality = _equation(
+    _vertical_plane_orthogonality_factored, [*_PLANE_LINE, ("v", V)], _PROP_43
+)
+_vertical_plane_orthogonality_rows = _equation_rows(_vertical_plane_orthogonality_expr, _PLANE_LINE, _PROP_43)
 
 
 def vertical_plane_orthogonality(B, plane, u, v, lam, mu1, mu3):
@@ -36,31 +106,13 @@ def vertical_plane_orthogonality(B, plane, u, v, lam, mu1, mu3):
 
     Examples
     --------
-    >>> from symnum.vision.gc_constraints import four_parameter_decomposition
-    >>> from symnum.vision.gc_calibrate import mire_scene
-    >>> s = mire_scene()
-    >>> P = s.cameras[0]
-    >>> B, (lam, mu1, mu3, mu4) = four_parameter_decomposition(P)
-    >>> line = lambda i, j: np.cross(P @ [*s.points[i], 1], P @ [*s.points[j], 1])
-    >>> face1 = [1.0, 0, 0, 0]                       # the vertical plane X = 0
-    >>> u, v = line(1, 2), line(1, 9)                # a horizontal and a vertical segment of face 1
-    >>> oblique = line(1, 10)                        # not orthogonal to v
-    >>> value = vertical_plane_orthogonality(B, face1, u, v, lam, mu1, mu3)
-    >>> reference = vertical_plane_orthogonality(B, face1, oblique, v, lam, mu1, mu3)
-    >>> bool(abs(value) < 1e-12 * abs(reference))
-    True
+    >>> B, face1, u, v = np.eye(3, 4), [1.0, 0, 0, 0], [0.0, 1, 0], [0.0, 0, 1]
+    >>> float(vertical_plane_orthogonality(B, face1, u, v, 1.0, 2.0, 3.0))  # ⟨v, −P_0³⟩ · (−μ_3⟨u, P²⟩)
+    3.0
+
+    On the mire, in the module's examples.
     """
-    params = np.stack(np.broadcast_arrays(*(np.asarray(t, dtype=float) for t in (lam, mu1, mu3))), -1)
-    return _vertical_plane_orthogonality()(B, plane, u, v, params)
-
-
-@_form
-def _vertical_plane_orthogonality_rows():
-    return _linear_rows(_vertical_plane_orthogonality_expr(U), [LAM, MU1, MU3])[1:], [
-        ("B", B),
-        ("plane", PI),
-        ("u", U),
-    ]
+    return _vertical_plane_orthogonality()(B, plane, u, v, _PROP_43.stack(lam, mu1, mu3))
 
 
 def vertical_plane_orthogonality_rows(B, plane, u):
@@ -76,16 +128,17 @@ def vertical_plane_orthogonality_rows(B, plane, u):
     return _vertical_plane_orthogonality_rows()(B, plane, u)
 
 
-@_form
-def _horizontal_plane_orthogonality():
+def _horizontal_plane_orthogonality_expr():
     u1, u2, u3 = _p0_dots(U)
     v1, v2, v3 = _p0_dots(V)
-    expr = (
+    return (
         LAM**2 * (u1 * v1 + u3 * v3)
         + LAM * (MU1 * (u2 * v1 + u1 * v2) + MU3 * (u3 * v2 + u2 * v3))
         + (MU1**2 + MU3**2) * u2 * v2
     )
-    return expr, [("B", B), ("u", U), ("v", V), ("lam", sympy.Matrix([LAM, MU1, MU3]))]
+
+
+_horizontal_plane_orthogonality = _equation(_horizontal_plane_orthogonality_expr, _LINES, _PROP_43)
 
 
 def horizontal_plane_orthogonality(B, u, v, lam, mu1, mu3):
@@ -95,19 +148,11 @@ def horizontal_plane_orthogonality(B, u, v, lam, mu1, mu3):
 
     Examples
     --------
-    >>> from symnum.vision.gc_constraints import four_parameter_decomposition
-    >>> from symnum.vision.gc_calibrate import mire_scene
-    >>> s = mire_scene()
-    >>> P = s.cameras[0]
-    >>> B, (lam, mu1, mu3, mu4) = four_parameter_decomposition(P)
-    >>> line = lambda i, j: np.cross(P @ [*s.points[i], 1], P @ [*s.points[j], 1])
-    >>> u, v = line(1, 2), line(65, 66)              # rows of the two faces at one height: orthogonal
-    >>> value = horizontal_plane_orthogonality(B, u, v, lam, mu1, mu3)
-    >>> bool(abs(value) < 1e-12 * abs(horizontal_plane_orthogonality(B, u, line(65, 74), lam, mu1, mu3)))
-    True
+    >>> u = v = [0.0, 1, 0]
+    >>> float(horizontal_plane_orthogonality(np.eye(3, 4), u, v, 1.0, 2.0, 3.0))  # (μ_1² + μ_3²)⟨u,P²⟩⟨v,P²⟩
+    13.0
     """
-    params = np.stack(np.broadcast_arrays(*(np.asarray(t, dtype=float) for t in (lam, mu1, mu3))), -1)
-    return _horizontal_plane_orthogonality()(B, u, v, params)
+    return _horizontal_plane_orthogonality()(B, u, v, _PROP_43.stack(lam, mu1, mu3))
 
 
 def _horizontal_plane_parallelism_expr():
@@ -116,14 +161,8 @@ def _horizontal_plane_parallelism_expr():
     return _dot(vec, U.cross(V))
 
 
-@_form
-def _horizontal_plane_parallelism():
-    return _horizontal_plane_parallelism_expr(), [
-        ("B", B),
-        ("u", U),
-        ("v", V),
-        ("lam", sympy.Matrix([LAM, MU1, MU3])),
-    ]
+_horizontal_plane_parallelism = _equation(_horizontal_plane_parallelism_expr, _LINES, _PROP_43)
+_horizontal_plane_parallelism_rows = _equation_rows(_horizontal_plane_parallelism_expr, _LINES, _PROP_43)
 
 
 def horizontal_plane_parallelism(B, u, v, lam, mu1, mu3):
@@ -133,28 +172,11 @@ def horizontal_plane_parallelism(B, u, v, lam, mu1, mu3):
 
     Examples
     --------
-    >>> from symnum.vision.gc_constraints import four_parameter_decomposition
-    >>> from symnum.vision.gc_calibrate import mire_scene
-    >>> s = mire_scene()
-    >>> P = s.cameras[0]
-    >>> B, (lam, mu1, mu3, mu4) = four_parameter_decomposition(P)
-    >>> line = lambda i, j: np.cross(P @ [*s.points[i], 1], P @ [*s.points[j], 1])
-    >>> u, v = line(1, 66), line(9, 74)              # parallel horizontal lines across the two faces
-    >>> value = horizontal_plane_parallelism(B, u, v, lam, mu1, mu3)
-    >>> bool(abs(value) < 1e-12 * abs(horizontal_plane_parallelism(B, u, line(1, 74), lam, mu1, mu3)))
-    True
+    >>> u, v = [1.0, 0, 0], [0.0, 1, 0]  # u × v = (0, 0, 1)
+    >>> float(horizontal_plane_parallelism(np.eye(3, 4), u, v, 1.0, 2.0, 3.0))  # ⟨μ_3 P_0¹ × P², u × v⟩
+    3.0
     """
-    params = np.stack(np.broadcast_arrays(*(np.asarray(t, dtype=float) for t in (lam, mu1, mu3))), -1)
-    return _horizontal_plane_parallelism()(B, u, v, params)
-
-
-@_form
-def _horizontal_plane_parallelism_rows():
-    return _linear_rows(_horizontal_plane_parallelism_expr(), [LAM, MU1, MU3])[1:], [
-        ("B", B),
-        ("u", U),
-        ("v", V),
-    ]
+    return _horizontal_plane_parallelism()(B, u, v, _PROP_43.stack(lam, mu1, mu3))
 
 
 def horizontal_plane_parallelism_rows(B, u, v):
@@ -168,9 +190,6 @@ def horizontal_plane_parallelism_rows(B, u, v):
     return _horizontal_plane_parallelism_rows()(B, u, v)
 
 
-L1, L3 = L_PAR[0], L_PAR[2]
-
-
 def _generic_vertical_plane_orthogonality_expr():
     c, x = _cols(B), X_CONST
     u2 = _dot(U, c[1])
@@ -181,15 +200,13 @@ def _generic_vertical_plane_orthogonality_expr():
     )
 
 
-@_form
-def _generic_vertical_plane_orthogonality():
-    return _generic_vertical_plane_orthogonality_expr(), [
-        ("B", B),
-        ("plane", PI),
-        ("u", U),
-        ("x", X_CONST),
-        ("l", sympy.Matrix([L1, L3])),
-    ]
+_GENERIC_PLANE_LINE = [*_PLANE_LINE, ("x", X_CONST)]
+_generic_vertical_plane_orthogonality = _equation(
+    _generic_vertical_plane_orthogonality_expr, _GENERIC_PLANE_LINE, _GENERIC
+)
+_generic_vertical_plane_orthogonality_rows = _equation_rows(
+    _generic_vertical_plane_orthogonality_expr, _GENERIC_PLANE_LINE, _GENERIC
+)
 
 
 def generic_vertical_plane_orthogonality(B, plane, u, x, l1, l3):
@@ -201,31 +218,11 @@ def generic_vertical_plane_orthogonality(B, plane, u, x, l1, l3):
 
     Examples
     --------
-    >>> from symnum.vision.gc_constraints import four_parameter_decomposition
-    >>> from symnum.vision.gc_calibrate import mire_scene
-    >>> s = mire_scene()
-    >>> P = s.cameras[0]
-    >>> B, (lam, mu1, mu3, mu4) = four_parameter_decomposition(P)
-    >>> line = lambda i, j: np.cross(P @ [*s.points[i], 1], P @ [*s.points[j], 1])
-    >>> x, u = [0.0, 1, 0, 0], line(1, 2)            # camera A's constants; a row of face 1 (X = 0)
-    >>> face1, l1, l3 = [1.0, 0, 0, 0], mu1 / lam, mu3 / lam
-    >>> r = generic_vertical_plane_orthogonality(B, face1, u, x, l1, l3)
-    >>> bool(abs(r) < 1e-12 * abs(generic_vertical_plane_orthogonality(B, face1, line(1, 10), x, l1, l3)))
-    True
+    >>> B, face1, u, x = np.eye(3, 4), [1.0, 0, 0, 0], [0.0, 1, 0], [0.0, 1, 0, 0]
+    >>> float(generic_vertical_plane_orthogonality(B, face1, u, x, 2.0, 3.0))  # π_1 l_3 ⟨u, P²⟩
+    3.0
     """
-    return _generic_vertical_plane_orthogonality()(
-        B, plane, u, x, np.stack(np.broadcast_arrays(np.asarray(l1, float), np.asarray(l3, float)), -1)
-    )
-
-
-@_form
-def _generic_vertical_plane_orthogonality_rows():
-    return _linear_rows(_generic_vertical_plane_orthogonality_expr(), [L1, L3]), [
-        ("B", B),
-        ("plane", PI),
-        ("u", U),
-        ("x", X_CONST),
-    ]
+    return _generic_vertical_plane_orthogonality()(B, plane, u, x, _GENERIC.stack(l1, l3))
 
 
 def generic_vertical_plane_orthogonality_rows(B, plane, u, x):
@@ -242,19 +239,23 @@ def generic_vertical_plane_orthogonality_rows(B, plane, u, x):
     return _generic_vertical_plane_orthogonality_rows()(B, plane, u, x)
 
 
-@_form
-def _generic_horizontal_plane_orthogonality():
+def _generic_horizontal_plane_orthogonality_expr():
     u1, u2, u3 = _p0_dots(U)
     v1, v2, v3 = _p0_dots(V)
     x = X_CONST
     d1, d3 = L1 - x[0], L3 - x[2]
-    expr = (
+    return (
         (d3**2 + d1**2) * u2 * v2
         + x[1] ** 2 * (u3 * v3 + u1 * v1)
         + x[1] * d3 * (u3 * v2 + u2 * v3)
         + x[1] * d1 * (u1 * v2 + u2 * v1)
     )
-    return expr, [("B", B), ("u", U), ("v", V), ("x", X_CONST), ("l", sympy.Matrix([L1, L3]))]
+
+
+_GENERIC_LINES = [*_LINES, ("x", X_CONST)]
+_generic_horizontal_plane_orthogonality = _equation(
+    _generic_horizontal_plane_orthogonality_expr, _GENERIC_LINES, _GENERIC
+)
 
 
 def generic_horizontal_plane_orthogonality(B, u, v, x, l1, l3):
@@ -264,24 +265,14 @@ def generic_horizontal_plane_orthogonality(B, u, v, x, l1, l3):
 
     Examples
     --------
-    >>> from symnum.vision.gc_constraints import four_parameter_decomposition
-    >>> from symnum.vision.gc_calibrate import mire_scene
-    >>> s = mire_scene()
-    >>> P = s.cameras[0]
-    >>> B, (lam, mu1, mu3, mu4) = four_parameter_decomposition(P)
-    >>> line = lambda i, j: np.cross(P @ [*s.points[i], 1], P @ [*s.points[j], 1])
-    >>> x, u, v = [0.0, 1, 0, 0], line(1, 2), line(65, 66)
-    >>> value = generic_horizontal_plane_orthogonality(B, u, v, x, mu1 / lam, mu3 / lam)
-    >>> oblique = generic_horizontal_plane_orthogonality(B, u, line(65, 74), x, mu1, mu3)
-    >>> bool(abs(value) < 1e-12 * abs(oblique))
-    True
+    >>> u = v = [0.0, 1, 0]  # (l_1² + l_3²)⟨u,P²⟩⟨v,P²⟩ at x = (0, 1, 0, 0)
+    >>> float(generic_horizontal_plane_orthogonality(np.eye(3, 4), u, v, [0.0, 1, 0, 0], 2.0, 3.0))
+    13.0
     """
-    return _generic_horizontal_plane_orthogonality()(
-        B, u, v, x, np.stack(np.broadcast_arrays(np.asarray(l1, float), np.asarray(l3, float)), -1)
-    )
+    return _generic_horizontal_plane_orthogonality()(B, u, v, x, _GENERIC.stack(l1, l3))
 
 
-def _generic_horizontal_plane_parallelism_expr(printed):
+def _generic_horizontal_plane_parallelism_expr(printed=False):
     c, x = _cols(B), X_CONST
     # spec §12, (4.6): the last sign must be minus; printed=True keeps the thesis's "+" for the erratum test.
     sign = 1 if printed else -1
@@ -289,15 +280,15 @@ def _generic_horizontal_plane_parallelism_expr(printed):
     return _dot(vec, U.cross(V))
 
 
-def _generic_horizontal_plane_parallelism_form(printed):
-    inputs = [("B", B), ("u", U), ("v", V), ("x", X_CONST), ("l", sympy.Matrix([L1, L3]))]
-    return _generic_horizontal_plane_parallelism_expr(printed), inputs
-
-
 _generic_horizontal_plane_parallelism = {
-    printed: _form(functools.partial(_generic_horizontal_plane_parallelism_form, printed))
+    printed: _equation(
+        functools.partial(_generic_horizontal_plane_parallelism_expr, printed), _GENERIC_LINES, _GENERIC
+    )
     for printed in (False, True)
 }
+_generic_horizontal_plane_parallelism_rows = _equation_rows(
+    _generic_horizontal_plane_parallelism_expr, _GENERIC_LINES, _GENERIC
+)
 
 
 def generic_horizontal_plane_parallelism(B, u, v, x, l1, l3, printed=False):
@@ -308,30 +299,16 @@ def generic_horizontal_plane_parallelism(B, u, v, x, l1, l3, printed=False):
 
     Examples
     --------
-    >>> from symnum.vision.gc_constraints import four_parameter_decomposition
-    >>> from symnum.vision.gc_calibrate import mire_scene
-    >>> s = mire_scene()
-    >>> P = s.cameras[0]
-    >>> B, (lam, mu1, mu3, mu4) = four_parameter_decomposition(P)
-    >>> line = lambda i, j: np.cross(P @ [*s.points[i], 1], P @ [*s.points[j], 1])
-    >>> x, u, v = [0.0, 1, 0, 0], line(1, 66), line(9, 74)
+    >>> from symnum.vision import gc_calibrate, gc_constraints as gc
+    >>> s = gc_calibrate.mire_scene()
+    >>> B, (lam, mu1, mu3, mu4) = gc.four_parameter_decomposition(s.cameras[0])
+    >>> x, u, v = [0.0, 1, 0, 0], s.image_line(0, 1, 66), s.image_line(0, 9, 74)
     >>> fixed = generic_horizontal_plane_parallelism(B, u, v, x, mu1 / lam, mu3 / lam)
     >>> printed = generic_horizontal_plane_parallelism(B, u, v, x, mu1 / lam, mu3 / lam, printed=True)
     >>> bool(abs(fixed) < 1e-12 * abs(printed))
     True
     """
-    ls = np.stack(np.broadcast_arrays(np.asarray(l1, float), np.asarray(l3, float)), -1)
-    return _generic_horizontal_plane_parallelism[bool(printed)]()(B, u, v, x, ls)
-
-
-@_form
-def _generic_horizontal_plane_parallelism_rows():
-    return _linear_rows(_generic_horizontal_plane_parallelism_expr(False), [L1, L3]), [
-        ("B", B),
-        ("u", U),
-        ("v", V),
-        ("x", X_CONST),
-    ]
+    return _generic_horizontal_plane_parallelism[bool(printed)]()(B, u, v, x, _GENERIC.stack(l1, l3))
 
 
 def generic_horizontal_plane_parallelism_rows(B, u, v, x):
