@@ -8,6 +8,8 @@ import numpy as np
 import sympy
 from sympy.printing.codeprinter import PrintMethodNotImplementedError
 
+from symnum.numbers import FLOAT, MPMATH, Float, MPMath
+
 from . import cache as _cache
 from .codegen import FUNCTION_NAME, generate_source
 from .inputs import InputSpec
@@ -37,6 +39,8 @@ class Kernel:
     shape : tuple of int
         Shape of one evaluation: ``()``, ``(n,)`` or ``(m, k)``.
     backend : {"numpy", "mpmath"}
+    context : symnum.numbers.NumberContext
+        Its numbers: ``FLOAT`` (numpy) or an :class:`~symnum.numbers.MPMath` (its precision and conversion).
     source : str
         The generated Python source text (what the disk cache stores).
     key : str
@@ -44,7 +48,7 @@ class Kernel:
     is_complex : bool
         True when the expressions themselves are complex (contain ``I``): numpy output is then complex128.
     dps : int or None
-        Decimal digits of the mpmath backend (None for numpy).
+        Decimal digits of the mpmath backend, the context's (None for numpy).
 
     Examples
     --------
@@ -57,12 +61,17 @@ class Kernel:
            [30.,  2.]])
     """
 
-    def __init__(self, exprs, args, shape, backend, source, key, is_complex, dps=None):
-        self.exprs, self.args, self.shape, self.backend = exprs, tuple(args), tuple(shape), backend
-        self.source, self.key, self.is_complex, self.dps = source, key, is_complex, dps
+    def __init__(self, exprs, args, shape, context, source, key, is_complex):
+        self.exprs, self.args, self.shape, self.context = exprs, tuple(args), tuple(shape), context
+        self.backend = _backend(context)
+        self.source, self.key, self.is_complex = source, key, is_complex
         self.inputs = None
         self._fn = _load_function(source, key)
         self._size = int(np.prod(self.shape, dtype=int))
+
+    @property
+    def dps(self):
+        return self.context.dps if self.backend == "mpmath" else None
 
     def __repr__(self):
         names = ", ".join(s.name for s in self.args) if self.inputs is None else repr(self.inputs)
@@ -130,11 +139,12 @@ class Kernel:
         columns = [np.broadcast_to(a, batch).ravel() for a in arrays]
         out = np.empty(batch + self.shape, dtype=object)
         rows = out.reshape(int(np.prod(batch, dtype=int)), self._size)
+        # the context's precision, set once for the call; MPMATH converts at the precision in force
         with mpmath.workdps(self.dps):
             for i in range(rows.shape[0]):
                 entries = self._fn(*(_to_mpmath(c[i]) for c in columns))
                 for j, v in enumerate(entries):
-                    rows[i, j] = v if isinstance(v, (mpmath.mpf, mpmath.mpc)) else mpmath.mpmathify(v)
+                    rows[i, j] = v if isinstance(v, (mpmath.mpf, mpmath.mpc)) else MPMATH.convert(v)
         return out
 
     def _batch_shape(self, arrays):
@@ -144,13 +154,13 @@ class Kernel:
             shapes = ", ".join(f"{s.name}: {a.shape}" for s, a in zip(self.args, arrays, strict=True))
             raise ValueError(f"argument shapes do not broadcast ({shapes})") from None
 
-    def _with(self, dps, inputs):
-        """This kernel at `dps` digits and called with shaped `inputs` (the cached one is left as it is)."""
-        dps = dps if self.backend == "mpmath" else None
-        if dps == self.dps and inputs is self.inputs:
+    def _with(self, context, inputs):
+        """This kernel in `context` (of its backend) and called with shaped `inputs` (the cached one is left
+        as it is)."""
+        if context == self.context and inputs is self.inputs:
             return self
         clone = object.__new__(Kernel)
-        clone.__dict__.update(self.__dict__, dps=dps, inputs=inputs)
+        clone.__dict__.update(self.__dict__, context=context, inputs=inputs)
         return clone
 
 
@@ -162,9 +172,34 @@ def _chunkable(arrays, batch):
 
 
 def _to_mpmath(value):
-    if isinstance(value, np.generic):
-        value = value.item()
-    return mpmath.mpmathify(value)
+    return MPMATH.convert(value.item() if isinstance(value, np.generic) else value)
+
+
+def _backend(context):
+    """The backend name of a kernel's number context: the one place they are mapped."""
+    if isinstance(context, MPMath):
+        return "mpmath"
+    if isinstance(context, Float):
+        return "numpy"
+    raise ValueError(f"context must be FLOAT or an MPMath context, got {context!r}")
+
+
+def _context(backend, dps, context):
+    """The number context of :func:`compile`'s `backend`, `dps` and `context` arguments (checked)."""
+    if context is not None:
+        if backend is not None and backend != _backend(context):
+            raise ValueError(f"backend={backend!r} contradicts context={context!r}")
+        if dps is not None:
+            raise ValueError(f"dps with context={context!r}: give the digits in the context, MPMath(dps=...)")
+        return context
+    backend = "numpy" if backend is None else backend
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    if backend == "numpy":
+        if dps is not None:
+            raise ValueError("dps applies to backend='mpmath' only")
+        return FLOAT
+    return MPMath(dps=DEFAULT_DPS if dps is None else int(dps))
 
 
 def _load_function(source, key):
@@ -178,7 +213,16 @@ def _load_function(source, key):
 
 
 def compile(
-    exprs, args=None, *, inputs=None, backend="numpy", cse=True, dps=None, cache=True, disk_cache=None
+    exprs,
+    args=None,
+    *,
+    inputs=None,
+    backend=None,
+    context=None,
+    cse=True,
+    dps=None,
+    cache=True,
+    disk_cache=None,
 ):
     """Turn sympy expressions into a batched numeric :class:`Kernel`: symbolic once, numeric many times.
 
@@ -195,9 +239,13 @@ def compile(
         ``n×1`` is a vector of shape ``(n,)`` — an Array, or a (nested) list of symbols) or ``name ->
         shape tuple`` (symbols then made by :func:`symnum.kernels.input_symbols`: ``P_i_j``). The kernel
         is called with one batch-first array per input, checked against its trailing shape.
-    backend : {"numpy", "mpmath"}
-        ``"numpy"``: straight-line vectorised numpy code, float64 (complex128 when an input or the
+    backend : {"numpy", "mpmath"}, optional
+        ``"numpy"`` (default): straight-line vectorised numpy code, float64 (complex128 when an input or the
         expression is complex). ``"mpmath"``: an object array of mpmath numbers at ``dps`` digits.
+    context : symnum.numbers.NumberContext, optional
+        Instead of `backend` and `dps`, the numbers as a context: ``FLOAT`` (numpy) or an ``MPMath``
+        (``MPMath(dps=30)``; ``MPMATH`` follows ``mpmath.mp.dps`` at each call). Inputs are converted and
+        the precision set by it.
     cse : bool
         Eliminate common subexpressions (:func:`sympy.cse`) before printing.
     dps : int, optional
@@ -238,6 +286,9 @@ def compile(
     >>> value = compile(sympy.pi * x, [x], backend="mpmath", dps=30)(1)
     >>> value.shape, mpmath.nstr(value[()], 30)
     ((), '3.14159265358979323846264338328')
+    >>> from symnum.numbers import MPMath
+    >>> compile(sympy.pi * x, [x], context=MPMath(dps=30))(1)[()] == value[()]
+    True
 
     Shaped, batch-first inputs: ``P`` a camera (3, 4), ``a`` a homogeneous point (4,).
 
@@ -250,11 +301,8 @@ def compile(
     ...
     ValueError: input 'a': expected an array of shape batch + (4,), got shape (3,)
     """
-    if backend not in BACKENDS:
-        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
-    if backend == "numpy" and dps is not None:
-        raise ValueError("dps applies to backend='mpmath' only")
-    dps = (DEFAULT_DPS if dps is None else int(dps)) if backend == "mpmath" else None
+    context = _context(backend, dps, context)
+    backend = _backend(context)
     if (args is None) == (inputs is None):
         raise TypeError("compile takes either args (flat symbols) or inputs (shaped), exactly one of them")
     if inputs is not None:
@@ -268,7 +316,7 @@ def compile(
     _check_finite_constants(entries)
     key = _cache.cache_key(backend, cse, sympy.srepr(exprs), sympy.srepr(args))
     if cache and (kernel := _cache.memory_get(key)) is not None:
-        return kernel._with(dps, inputs)
+        return kernel._with(context, inputs)
     directory = _cache.disk_directory(disk_cache) if cache else None
     source = _cache.read_source(directory, key) if directory is not None else None
     if source is None:
@@ -276,10 +324,10 @@ def compile(
         if directory is not None:
             _cache.write_source(directory, key, source)
     is_complex = any(e.has(sympy.I) for e in entries)
-    kernel = Kernel(exprs, args, shape, backend, source, key, is_complex, dps)
+    kernel = Kernel(exprs, args, shape, context, source, key, is_complex)
     if cache:
         _cache.memory_put(key, kernel)
-    return kernel._with(dps, inputs)
+    return kernel._with(context, inputs)
 
 
 def _generate(entries, args, shape, backend, cse):
