@@ -3,8 +3,8 @@
 :func:`compile` turns sympy expressions (a scalar, a list, a Matrix) into a :class:`Kernel` that evaluates
 them on whole batches of float64/complex128 arguments with straight-line vectorised numpy code (after
 common-subexpression elimination), or with mpmath at a chosen precision (``backend=``/``dps=``, or the
-number context itself: ``context=FLOAT`` or ``MPMath(dps=30)``, :mod:`symnum.numbers`). Generated source text is kept in
-a content-addressed cache, in memory and optionally on disk (:func:`cache_dir`).
+number context itself: ``context=FLOAT`` or ``MPMath(dps=30)``, :mod:`symnum.numbers`). Generated source
+text is kept in a content-addressed cache, in memory and optionally on disk (:func:`cache_dir`).
 
 Examples
 --------
