@@ -162,3 +162,24 @@ def test_multivectors_widen_exact_numbers_through_the_contexts():
         mp = exact + alg.e1 * mpmath.mpf(0)
         assert mp.values[:2] == (MPMATH.convert(sympy.Rational(1, 3)), MPMATH.convert(Fraction(2, 7)))
         assert mp.values[2] == x and abs(mp.values[3] - mpmath.sqrt(2)) < mpmath.mpf(10) ** -39
+
+
+def test_macaulay_matrices_carry_their_context():
+    from symnum.polys import macaulay_matrix
+
+    x, y, t = sympy.symbols("x y t")
+    system = [x**2 + y**2 - 5, x * y - 2]
+    exact = macaulay_matrix(system, [x, y], f0=x + 2 * y)
+    floats = macaulay_matrix([x**2 + y**2 - 5.0, x * y - 2], [x, y], f0=x + 2 * y)
+    family = macaulay_matrix([x**2 - t, y**2 - 2 * t * x], [x, y], f0=x, params=[t])
+    assert (exact.context, floats.context, family.context) == (EXACT, FLOAT, SYMBOLIC)
+    assert [m.kind for m in (exact, floats, family)] == [m.context.name for m in (exact, floats, family)]
+    with pytest.raises(AttributeError):
+        exact.kind = "float"  # the name follows the context
+    assert exact.reorder(rows=list(reversed(exact.basis)) + exact.rows[exact.delta :]).context is EXACT
+    # the context is the one to pass on: Example 1's S (det 16/9) solved with it, exactly
+    f = 13 * x**2 + 8 * x * y + 4 * y**2 - 8 * x - 8 * y + 2
+    example = macaulay_matrix([f, x**2 + x * y - x - sympy.Rational(1, 6)], [x, y], f0=x)
+    rhs = sympy.ones(example.size, 1)
+    solution = example.context.solve(example.matrix, rhs)
+    assert example.matrix * solution == rhs and all(v.is_Rational for v in solution)

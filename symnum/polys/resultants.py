@@ -33,7 +33,10 @@ class MacaulayMatrix:
     degrees : tuple of int
         (d_0, d_1, ..., d_n).
     gens : tuple of sympy.Symbol
+    context : symnum.numbers.NumberContext
+        The number context of the entries (``EXACT``, ``SYMBOLIC``, ``FLOAT`` or ``MPMATH``), to pass on.
     kind : {"exact", "float", "mpmath", "symbolic"}
+        The context's name (read-only).
     """
 
     matrix: object
@@ -43,8 +46,12 @@ class MacaulayMatrix:
     nu: int
     degrees: tuple
     gens: tuple
-    kind: str
+    context: object
     terms: list = field(repr=False, default=None)
+
+    @property
+    def kind(self):
+        return self.context.name
 
     @property
     def size(self):
@@ -138,7 +145,7 @@ class MacaulayMatrix:
             new = mpmath.matrix([[m[i, j] for j in pc] for i in pr])
         multipliers = [[a for i, a in cols if i == k] for k in range(len(self.multipliers))]
         return MacaulayMatrix(
-            new, rows, cols, multipliers, self.nu, self.degrees, self.gens, self.kind, self.terms
+            new, rows, cols, multipliers, self.nu, self.degrees, self.gens, self.context, self.terms
         )
 
     def _exp(self, m):
@@ -215,8 +222,8 @@ def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None, params=Non
 
     >>> t = sp.Symbol("t")
     >>> P = macaulay_matrix([x**2 - t, y**2 - 2*t*x], [x, y], f0=x, params=[t])
-    >>> P.kind, P.size, P.matrix.free_symbols == {t}
-    ('symbolic', 10, True)
+    >>> P.context, P.kind, P.size, P.matrix.free_symbols == {t}
+    (SYMBOLIC, 'symbolic', 10, True)
     """
     gens = _core.as_gens(gens)
     if len(polys) != len(gens):
@@ -247,7 +254,7 @@ def macaulay_matrix(polys, gens, f0=None, *, format="auto", rng=None, params=Non
     if ctx is SYMBOLIC and fmt != "sympy":
         raise ValueError(f"symbolic coefficients need format='sympy' (or 'auto'), got {format!r}")
     matrix = _core.multiples(t, cols, rows, fmt)
-    return MacaulayMatrix(matrix, rows, cols, sets, nu, degrees, gens, ctx.name, t)
+    return MacaulayMatrix(matrix, rows, cols, sets, nu, degrees, gens, ctx, t)
 
 
 def sylvester(f0, f1, x, *, format="auto"):
