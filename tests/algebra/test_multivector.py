@@ -211,3 +211,29 @@ def test_single_float_sandwich_equals_each_row_of_the_batched_one():
         np.testing.assert_array_equal((padded >> alg.vector(x[k].tolist())).coefficients(), out[k])
     assert alg._parity(rotor.masks) == 0 and alg._parity(alg.e1.masks) == 1
     assert alg._parity((0, 1)) is None
+
+
+def test_zero_tests_are_the_coefficient_contexts():
+    """Exact coefficients are zero when their expansion is (a polynomial identity, not a trigonometric one);
+    the non-scalar part of a numeric A Ã below 1e-9 of its scalar part (whatever the units), the scalar part
+    itself below 1e-9."""
+    import mpmath
+
+    alg = Algebra(3)
+    x = sympy.Symbol("x")
+    assert alg.vector([(x + 1) ** 2, 0, 0]) == alg.vector([x**2 + 2 * x + 1, 0, 0])
+    assert not alg.vector([sympy.sin(x) ** 2 + sympy.cos(x) ** 2, 0, 0]) == alg.vector([1, 0, 0])
+    rotor = 1e6 * (np.cos(0.3) + np.sin(0.3) * alg.e12)  # A Ã = 1e12: rounding errors of ~1e-4
+    assert rotor * rotor.inverse() == 1
+    for scale in (1e-3, 1.0, 1e6):
+        near = scale * (alg.e1 + 2.5e-10 * alg.e12)  # A Ã = scale² (1 + ε²) − scale² · 2ε e2, 2ε = 5e-10
+        assert np.isclose((near * near.inverse())["e"], 1.0, rtol=1e-12)
+        with pytest.raises(ValueError, match="A\\*~A is not a scalar"):
+            (scale * (alg.e1 + 1e-3 * alg.e12)).inverse()
+    with pytest.raises(ValueError, match="A\\*~A = 0"):
+        (1e-5 * alg.e1).inverse()  # A Ã = 1e-10
+    with mpmath.workdps(30):
+        mp = alg.vector([mpmath.mpf(3), 4, 0])
+        assert mp * mp.inverse() == 1 and mp.inverse()["e1"] == mpmath.mpf(3) / 25
+    with pytest.raises(ValueError, match="A\\*~A = 0"):
+        alg.vector(np.array([[1.0, 0, 0], [0, 0, 0]])).inverse()  # zero for one element of the batch
