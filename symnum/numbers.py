@@ -174,7 +174,9 @@ class Exact(NumberContext):
     def is_zero(self, x, scale=1, anywhere=False):
         """True when `x` simplifies to 0 (with the context's ``simplify``: ``sympy.simplify``, or e.g.
         ``sympy.expand``, complete for polynomials and much cheaper); `scale` and `anywhere` do not apply."""
-        return self._simplify(x) == 0 if isinstance(x, sympy.Basic) else x == 0
+        if isinstance(x, sympy.Basic) and not x.is_Number:
+            return self._simplify(x) == 0
+        return x == 0  # a number: nothing to simplify
 
     def size(self, x):
         """A float close to the real number `x` (30 digits, then rounded), to order values."""

@@ -12,6 +12,7 @@ import numpy as np
 import sympy
 
 from symnum._sympy import as_sympy
+from symnum.numbers import Exact
 
 from .bracket_eval import (
     compile_polynomial,
@@ -34,10 +35,8 @@ def _coefficient(c):
     return as_sympy(c)
 
 
-def _is_zero(c):
-    if c.is_Number:
-        return c == 0
-    return sympy.expand(c) == 0
+# the zero test of the exact coefficients (symnum.numbers): polynomials, zero when their expansion is
+_is_zero = Exact(simplify=sympy.expand).is_zero
 
 
 def _monomial(brackets=(), dots=()):
