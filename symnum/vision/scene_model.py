@@ -126,7 +126,7 @@ class _Parser:
                 self.fail(token, f"expected ',' or a statement end ':' / ';', found {token.text!r}")
         return out
 
-    def sequence(self, stop=()):
+    def sequence(self):
         items = [self.expr()]
         while self.peek().text == ",":
             self.next()
