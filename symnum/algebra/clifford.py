@@ -5,29 +5,28 @@ the unit 2-blade ``P = e_i ∧ e_j`` is ``R = cos(θ/2) − P sin(θ/2)``; ``x �
 towards ``e_j``. Every function works for exact, symbolic and batched float coefficients alike.
 """
 
-import mpmath
 import numpy as np
 import sympy
 
 from symnum._sympy import as_sympy
 
-from .multivector import EXACT_TYPES, Multivector, _is_zero, _reciprocal, _scalar_value, describe, isqrt_exact
-
-
-def _exact_number(x):
-    return isinstance(x, EXACT_TYPES) and not isinstance(x, bool)
+from .multivector import (
+    Multivector,
+    _is_zero,
+    _reciprocal,
+    _scalar_value,
+    describe,
+    isqrt_exact,
+    value_context,
+)
 
 
 def _cos(x):
-    if isinstance(x, mpmath.ctx_mp_python.mpnumeric):
-        return mpmath.cos(x)
-    return sympy.cos(as_sympy(x)) if _exact_number(x) else np.cos(x)
+    return value_context(x).cos(x)
 
 
 def _sin(x):
-    if isinstance(x, mpmath.ctx_mp_python.mpnumeric):
-        return mpmath.sin(x)
-    return sympy.sin(as_sympy(x)) if _exact_number(x) else np.sin(x)
+    return value_context(x).sin(x)
 
 
 def _square_scalar(b, what):

@@ -540,13 +540,19 @@ def _reciprocal(s):
     return 1 / s
 
 
+def value_context(v):
+    """The number context of one coefficient: mpmath for an mpmath number, exact for an int (not a bool),
+    ``Fraction`` or SymPy expression, float for the rest (floats, numpy scalars and arrays)."""
+    if isinstance(v, mpmath.ctx_mp_python.mpnumeric):
+        return _MPMATH
+    return _EXACT if isinstance(v, EXACT_TYPES) and not isinstance(v, bool) else _FLOAT
+
+
 def _is_zero(v, exact, scale=1.0, elementwise=False):
     """The zero test of `v`'s context: exact (after expansion), or ``|v| <= 1e-9 * scale`` for a number (for
     an array everywhere, or somewhere when `elementwise`)."""
-    if exact or isinstance(v, EXACT_TYPES):
-        return _EXACT.is_zero(v)
-    ctx = _MPMATH if isinstance(v, mpmath.ctx_mp_python.mpnumeric) else _FLOAT
-    return bool(ctx.is_zero(v, scale, anywhere=elementwise))
+    ctx = _EXACT if exact else value_context(v)
+    return ctx.is_zero(v) if ctx.exact else bool(ctx.is_zero(v, scale, anywhere=elementwise))
 
 
 def isqrt_exact(s):
