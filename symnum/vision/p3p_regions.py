@@ -11,6 +11,19 @@ from symnum import polys
 from ._p3p_distances import _params, _polish, solution_count
 from ._p3p_macaulay import _macaulay
 
+__all__ = [
+    "change_points",
+    "complex_roots",
+    "coplanar_rays",
+    "count_grid",
+    "h_function",
+    "island_vertices",
+    "jacobian_det",
+    "jacobian_det_formula",
+    "phi_jacobian_det",
+    "zero_crossing_angles",
+]
+
 # ---------------------------------------------------------------------------------------------------
 # Régionnement (§2.1.2): boundaries of the real-solution count
 

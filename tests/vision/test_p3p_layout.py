@@ -7,12 +7,9 @@ from pathlib import Path
 from symnum import polys
 from symnum.vision import _p3p_distances, _p3p_macaulay, p3p, p3p_regions
 
-# the régionnement: every public function defined in its module
-REGIONS = sorted(
-    name
-    for name, value in vars(p3p_regions).items()
-    if not name.startswith("_") and getattr(value, "__module__", None) == p3p_regions.__name__
-)
+# the régionnement: its module's public names (read from __all__, not from the module's namespace: the
+# mutation job's mutmut defines a public function per mutant there)
+REGIONS = sorted(p3p_regions.__all__)
 
 
 def test_public_names_stay_in_symnum_vision_p3p():
@@ -21,6 +18,13 @@ def test_public_names_stay_in_symnum_vision_p3p():
     assert missing == []
     # the régionnement is its own module; the front door re-exports the same objects
     assert len(REGIONS) == 10 and "count_grid" in REGIONS and "h_function" in REGIONS
+    # every public function the module defines is in __all__
+    defined = {
+        name
+        for name, value in vars(p3p_regions).items()
+        if not name.startswith(("_", "x_")) and getattr(value, "__module__", None) == p3p_regions.__name__
+    }
+    assert defined <= set(REGIONS)
     assert all(getattr(p3p, name) is getattr(p3p_regions, name) for name in REGIONS)
     assert set(REGIONS) <= set(p3p.__all__)
 
