@@ -130,6 +130,11 @@ class Decomposition:
     def distance(self):
         if self._distance is None:
             self._distance = orthogonality_distance(self.matrix)
+        elif np.isnan(self._distance).any():
+            # rows the check did not need to measure (within the rounding floor, planar._within) beside
+            # rows it did: measured now (they read NaN, and so did their tolerance); the array is ours
+            rows = np.isnan(self._distance)
+            self._distance[rows] = orthogonality_distance(self.matrix[rows])
         return self._distance
 
     @property

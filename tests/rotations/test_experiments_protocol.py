@@ -87,3 +87,17 @@ def test_uniform_angles_cover_the_whole_turn():
     angles = np.abs(np.angle(np.linalg.eigvals(R))).ravel()
     assert angles.max() > 3.0 and angles.min() < 0.2
     assert 0.4 < np.mean(angles > np.pi / 2) < 0.6  # |θ| of a uniform θ is uniform on [0, π]
+
+
+def test_a_fig_3_3_cell_uses_the_noise_model_it_is_given():
+    """The cell's noise is its ``model``: ``"uniform"`` is about 10× less noisy than the default
+    ``"digit"`` (rms 0.58 against 5.5 steps, see add_noise), ``"gaussian"`` (rms 4.5 steps) a little less;
+    the errors of both methods follow, on the same rotations (same seed)."""
+    cells = {
+        model: ga_schur_task(np.random.default_rng(9), 4, 3, count=60, vectors=20, model=model)
+        for model in ("digit", "uniform", "gaussian")
+    }
+    for method in ("ga_frobenius", "schur_frobenius"):
+        digit, uniform, gaussian = (cells[m][method] for m in ("digit", "uniform", "gaussian"))
+        assert uniform < 0.25 * digit
+        assert 0.5 * digit < gaussian < digit

@@ -4,6 +4,8 @@ Exact (sympy) in 4D and 6D, mpmath at 100 digits in 4D–8D, float batches again
 (``scipy.linalg.expm``/``logm``); isoclinic, zero and near-π components.
 """
 
+import warnings
+
 import mpmath
 import numpy as np
 import pytest
@@ -202,3 +204,47 @@ def test_errors():
         rotor_log(alg.e1 + 1)
     with pytest.raises(ValueError, match="Euclidean"):
         rotor_exp(Algebra(signature=(3, 1)).e12)
+
+
+def test_float_log_of_minus_one_is_pi_e12_as_documented():
+    """``rotor_log(−1) = π e12`` (the docstring), float as exact: both ``±π e12`` are logarithms of −1,
+    the documented one is the result."""
+    for n in (2, 3, 4, 5):
+        alg = Algebra(n)
+        log = rotor_log(alg.scalar(-1.0))
+        assert log == alg.e12 * np.pi, n
+        assert rotor_log(alg.scalar(-1)) == alg.e12 * pi
+
+
+@pytest.mark.parametrize("n", [4, 5])
+def test_float_exp_and_log_of_simple_inputs_raise_no_floating_point_warning(n):
+    """The float path guards its 0/0 (``sin a / a`` at a = 0, ``θ / sin θ`` at cos θ = 1): the zero
+    bivector, one plane, tiny angles and −1 give their values with no RuntimeWarning."""
+    alg = Algebra(n)
+    size = n * (n - 1) // 2
+    one_plane, tiny = np.zeros(size), np.zeros(size)
+    one_plane[0], tiny[0], tiny[-1] = 0.3, 1e-9, 2e-9
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert rotor_exp(alg.multivector(np.zeros(size), grade=2)) == alg.scalar(1.0)
+        for c in (one_plane, tiny):
+            log = rotor_log(rotor_exp(alg.multivector(c, grade=2)))
+            assert np.abs(log.coefficients(2) - c).max() < 1e-15
+        assert rotor_log(alg.scalar(-1.0)) == alg.e12 * np.pi
+
+
+@pytest.mark.parametrize("n", [5, 6])
+def test_float_split_of_an_axis_aligned_isoclinic_bivector(n):
+    """``0.8 (e12 + e34)``: one eigenvalue cluster of multiplicity 4, deflated one plane at a time (Lemma 1);
+    in 5D and 6D some basis vectors contract to zero, and the planes are still the two simple parts."""
+    alg = Algebra(n)
+    b = alg.multivector({"e12": 0.8, "e34": 0.8})
+    parts = bivector_split(b)
+    coeffs = np.stack([p.coefficients(2) for p in parts])
+    np.testing.assert_allclose(coeffs.sum(0), b.coefficients(2), atol=1e-15)
+    alphas = [float(-(p * p)["e"]) for p in parts]
+    np.testing.assert_allclose(sorted(alphas, reverse=True)[:2], [0.64, 0.64], atol=1e-15)
+    for p in parts:
+        assert np.abs((p * p - (p * p).grade(0)).coefficients()).max() < 1e-15  # simple
+    assert np.abs((parts[0] * parts[1] - parts[1] * parts[0]).coefficients()).max() < 1e-15  # commuting
+    np.testing.assert_allclose(rotor_log(rotor_exp(b)).coefficients(2), b.coefficients(2), atol=1e-15)

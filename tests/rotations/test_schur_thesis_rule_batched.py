@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from symnum.rotations import decompose, random_rotations, schur_angle
+from symnum.rotations import decompose, random_rotations, rotations_from_angles, schur_angle
 from symnum.rotations import examples as ex
 from symnum.rotations.planar import plane_error
 
@@ -189,3 +189,17 @@ def test_thesis_rule_error_is_the_error_of_its_planes_and_angles():
     np.testing.assert_allclose(d.error, plane_error(m, d.angles, d.planes), rtol=1e-9, atol=1e-15)
     # rounding cos θ to 3 decimals moves θ by up to ~1e-3 rad: an error of that order, not 0 and not O(1)
     assert np.all(d.error > 1e-9) and np.all(d.error < 0.1)
+
+
+@pytest.mark.parametrize("engine", ["batched", "scipy"])
+def test_thesis_rule_is_atan2_on_exact_rotations_with_three_decimal_cosines(engine):
+    """Where ``cos θ`` has 3 decimals and the input is exact, the rounding loses nothing: the thesis's rule
+    gives the atan2 angle, sign included, also for a π plane read from two real eigenvalues −1 with no
+    coupling (``T_ba − T_ab = 0``: atan2(+0, −2) = +π)."""
+    flips = [np.diag([-1.0, -1, 1]), np.diag([-1.0, -1, -1, -1, 1]), np.diag([1.0, -1, 1, -1])]
+    mixed = rotations_from_angles(np.arccos([0.5, -0.25]), np.eye(5))
+    for m in flips + [mixed]:
+        t = decompose(m, "schur", engine=engine, angle_rule="thesis")
+        a = decompose(m, "schur", engine=engine)
+        np.testing.assert_allclose(t.angles, a.angles, rtol=0, atol=1e-12)
+        assert t.error <= 1e-12
