@@ -251,7 +251,21 @@ class Float(NumberContext):
     def __hash__(self):
         return hash(("float", self.tol))
 
-    sqrt, cos, sin, acos, atan2 = map(staticmethod, (np.sqrt, np.cos, np.sin, np.arccos, np.arctan2))
+    # numpy's ufuncs, elementwise on arrays (methods, not the ufuncs as attributes: autodoc cannot sign those)
+    def sqrt(self, x):
+        return np.sqrt(x)
+
+    def cos(self, x):
+        return np.cos(x)
+
+    def sin(self, x):
+        return np.sin(x)
+
+    def acos(self, x):
+        return np.arccos(x)
+
+    def atan2(self, y, x):
+        return np.arctan2(y, x)
 
     def convert(self, x):
         """`x` as a float (complex when its imaginary part is nonzero); floats, arrays and expressions with
