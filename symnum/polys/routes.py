@@ -191,8 +191,15 @@ def _back_substitute(roots, reduced, subs, gens):
 def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget, why=None):
     from . import gbsolve
 
+    if linear_form is not None:
+        linear_form = _check_linear_form(linear_form, len(gens))
     exprs = [sum(_core_expr(p, gens)) for p in t]
     reduced, rgens, subs = _eliminate_linear(exprs, gens)
+    if rgens and not reduced:  # the linear equations were all: the other unknowns are free
+        raise PositiveDimensionalError(
+            f"the linear equations leave {', '.join(map(str, rgens))} free: the solution set is "
+            f"positive-dimensional, of dimension {len(rgens)}"
+        )
     if not rgens:
         roots = _back_substitute(np.zeros((1, 0), complex), [], subs, gens)
         return _finish(roots, np.ones(1, int), t, gens, 1, polish, dps, tol, "linear", None, 1)
@@ -247,6 +254,17 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget,
         # came back from the Macaulay route as two "double" roots with y = 0)
         return by_groebner("the matrix route left roots uncertified")
     return out
+
+
+def _check_linear_form(form, n):
+    """`linear_form` as a complex array (u_0, u_1..u_n), or an InputError naming it."""
+    try:
+        u = np.asarray(form, dtype=complex)
+    except (TypeError, ValueError):
+        u = None
+    if u is None or u.shape != (n + 1,) or not np.isfinite(u).all():
+        raise InputError(f"linear_form: expected {n + 1} finite numbers (u_0, u_1..u_{n}), got {form!r}")
+    return u
 
 
 def _delegate(t, gens, polish, tol, by_groebner):
