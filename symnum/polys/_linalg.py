@@ -122,7 +122,12 @@ def sub(a, b):
 def to_dense(m):
     """A complex/float numpy array from any of our matrix types."""
     if is_exact(m):
-        return np.array(m.evalf(17).tolist(), dtype=complex if m.has(sp.I) else float)
+        # float() of an exact entry is the nearest float (evalf(17) then float() rounds twice: 1 ulp off for
+        # some rationals, 764590/78780); a complex entry part by part (complex() of one is evalf(15)'s)
+        if not m.has(sp.I):
+            return np.array(m.tolist(), dtype=float)
+        re, im = m.as_real_imag()
+        return np.array(re.tolist(), dtype=float) + 1j * np.array(im.tolist(), dtype=float)
     if is_mpmath(m):
         return np.array(m.tolist(), dtype=complex)
     if sps.issparse(m):
