@@ -277,7 +277,12 @@ class Float(NumberContext):
         if isinstance(x, (mpmath.mpf, Fraction)):
             return float(x)
         if isinstance(x, sympy.Basic) and not x.free_symbols:
-            return float(x) if x.is_real else complex(x)
+            if x.is_real:
+                return float(x)
+            # part by part: complex() of a SymPy number rounds twice (evalf, then to double), off by an ulp
+            # on a few % of complex rationals, where float() of each rational part is the nearest double
+            re, im = x.as_real_imag()
+            return complex(float(re), float(im))
         return x
 
     def is_zero(self, x, scale=1, anywhere=False):

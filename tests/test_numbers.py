@@ -183,3 +183,13 @@ def test_macaulay_matrices_carry_their_context():
     rhs = sympy.ones(example.size, 1)
     solution = example.context.solve(example.matrix, rhs)
     assert example.matrix * solution == rhs and all(v.is_Rational for v in solution)
+
+
+def test_float_context_converts_complex_rationals_to_the_nearest_doubles():
+    # complex() of a SymPy number rounds twice (evalf, then double); each rational part's float() is exact
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        p = [int(v) for v in rng.integers(-(10**6), 10**6, 2)]
+        q = [int(v) for v in rng.integers(1, 10**5, 2)]
+        re, im = sympy.Rational(p[0], q[0]), sympy.Rational(p[1], q[1])
+        assert FLOAT.convert(re + sympy.I * im) == complex(p[0] / q[0], p[1] / q[1])
