@@ -161,8 +161,9 @@ FORMS = {
 
 # The thesis-numbered names these functions had (issue 18, item 5): importable here, where they were
 # documented, as deprecated aliases (a DeprecationWarning naming the new one); the thesis's numbers are in
-# each docstring and under papers/.
-_RENAMED = {
+# each docstring and under papers/ (papers/bondyfalat2000/_thesis_names.py reads this same table, as the
+# functions themselves).
+THESIS_NUMBERED_NAMES = {
     "corollary3": vertical_plane_parallelism,
     "corollary3_rows": vertical_plane_parallelism_rows,
     "eq34": vertical_plane_orthogonality,
@@ -177,9 +178,9 @@ _RENAMED = {
     "eq46_rows": generic_horizontal_plane_parallelism_rows,
     "bilinear_41": match_bilinear_form,
 }
-globals().update({old: deprecated_alias(new, old) for old, new in _RENAMED.items()})
+globals().update({old: deprecated_alias(new, old) for old, new in THESIS_NUMBERED_NAMES.items()})
 # The old FORMS keys, still read by symbolic_form (with a DeprecationWarning).
-_DEPRECATED_FORMS = {old: new.__name__ for old, new in _RENAMED.items()} | {
+_DEPRECATED_FORMS = {old: new.__name__ for old, new in THESIS_NUMBERED_NAMES.items()} | {
     "eq46_printed": "generic_horizontal_plane_parallelism_printed"
 }
 
