@@ -291,7 +291,7 @@ def once():
             out["residual"] = float(PolyEval(_core.terms(eqs, gens), len(gens)).backward_error(roots).max())
     else:
         sol = polys.solve_system(eqs, gens, method=method, rng=0)
-        out.update(roots=len(sol), certified=int(sol.certified.sum()), dimension=sol.dimension,
+        out.update(roots=len(sol), certified=int(sol.mask.sum()), dimension=sol.dimension,
                    multiplicity=int(sol.multiplicity.sum()), residual=float(sol.residuals.max()),
                    route=sol.method, delegated=sol.info.get("delegated"))
     return out

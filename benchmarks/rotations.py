@@ -130,10 +130,10 @@ def reimplementation_cells(r, faithful=None):
     rotor_p, bad_rp = _worst(plain.rotor_error)
     planes_p, bad_pp = _worst(plain.error)
     exceeds = bool(
-        faithful.failed.any() or not np.nanmax(np.r_[faithful.error, faithful.rotor_error]) <= 1e-8
+        not faithful.mask.all() or not np.nanmax(np.r_[faithful.error, faithful.rotor_error]) <= 1e-8
     )
     cells = (
-        f"refused {int(faithful.failed.sum()):>3}/{len(r)} rotor {rotor:7.1e} planes {planes:7.1e}"
+        f"refused {int((~faithful.mask).sum()):>3}/{len(r)} rotor {rotor:7.1e} planes {planes:7.1e}"
         f" | no det test: rotor {rotor_p:7.1e} planes {planes_p:7.1e} (non-finite {max(bad_rp, bad_pp)})"
     )
     return cells, exceeds

@@ -3,8 +3,10 @@ results").
 
 :func:`renamed_keywords` wraps a function whose parameter was renamed (``seed`` → ``rng``, ``deadline`` →
 ``timeout``): the old keyword still works, with a :class:`DeprecationWarning` that names the new one, and
-gives the same result because it is passed on unchanged as the new one. :func:`deprecated_alias` does the
-same for a renamed function (``eq46`` → ``generic_horizontal_plane_parallelism``, DESIGN.md "Names").
+gives the same result because it is passed on unchanged as the new one; on a class (a result dataclass) it
+renames the constructor's keyword. :func:`deprecated_alias` does the same for a renamed function (``eq46`` →
+``generic_horizontal_plane_parallelism``, DESIGN.md "Names"), :func:`deprecated_attribute` for a renamed
+attribute (``Solutions.certified`` → ``Solutions.mask``).
 :func:`python_random` turns an ``rng`` into the :class:`random.Random` that the pure-Python draws use (the
 same stream as before for an integer seed).
 
@@ -34,7 +36,7 @@ import warnings
 
 import numpy as np
 
-__all__ = ["deprecated_alias", "python_random", "renamed_keywords"]
+__all__ = ["deprecated_alias", "deprecated_attribute", "python_random", "renamed_keywords"]
 
 
 def renamed_keywords(**renames):
@@ -49,26 +51,50 @@ def renamed_keywords(**renames):
     -------
     callable
         A decorator; the wrapped function has the decorated one's signature and docstring
-        (``functools.wraps``), so ``help`` and the API pages show only the new names.
+        (``functools.wraps``), so ``help`` and the API pages show only the new names. Decorating a class
+        wraps its ``__init__`` (a dataclass whose field was renamed: put it above ``@dataclass``), and the
+        warning names the class.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from dataclasses import dataclass
+    >>> @renamed_keywords(certified="mask")
+    ... @dataclass
+    ... class Result:
+    ...     mask: bool
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     Result(certified=True)
+    Result(mask=True)
+    >>> print(caught[0].message)
+    Result(certified=...) is deprecated: use mask=...
     """
 
-    def decorate(func):
-        name = func.__qualname__
-
-        @functools.wraps(func)
-        def wrapper(*args, **kwargs):
-            for old, new in renames.items():
-                if old in kwargs:
-                    if new in kwargs:
-                        raise TypeError(f"{name}() got both {new}= and its deprecated alias {old}=")
-                    # stacklevel 2: the warning points at the caller's line, the one to change
-                    warnings.warn(f"{name}({old}=...) is deprecated: use {new}=...", DeprecationWarning, 2)
-                    kwargs[new] = kwargs.pop(old)
-            return func(*args, **kwargs)
-
-        return wrapper
+    def decorate(target):
+        if isinstance(target, type):
+            target.__init__ = _renaming(target.__init__, target.__name__, renames)
+            return target
+        return _renaming(target, target.__qualname__, renames)
 
     return decorate
+
+
+def _renaming(func, name, renames):
+    """`func` taking each old keyword of `renames` as its new one, with a warning that says `name`."""
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        for old, new in renames.items():
+            if old in kwargs:
+                if new in kwargs:
+                    raise TypeError(f"{name}() got both {new}= and its deprecated alias {old}=")
+                # stacklevel 2: the warning points at the caller's line, the one to change
+                warnings.warn(f"{name}({old}=...) is deprecated: use {new}=...", DeprecationWarning, 2)
+                kwargs[new] = kwargs.pop(old)
+        return func(*args, **kwargs)
+
+    return wrapper
 
 
 def deprecated_alias(new, old_name):
@@ -114,6 +140,61 @@ def deprecated_alias(new, old_name):
     alias.__name__ = alias.__qualname__ = old_name
     alias.__doc__ = f"Deprecated alias of :func:`{new.__name__}` (same arguments, same result)."
     return alias
+
+
+def deprecated_attribute(new, negate=False):
+    """A read-only attribute under an old name: the attribute `new` after a :class:`DeprecationWarning`.
+
+    For result fields that were renamed (DESIGN.md: ``mask`` in every batched result): the old name still
+    reads the same value, ``~new`` when the old word meant the opposite (``failed`` = ``~mask``).
+
+    Parameters
+    ----------
+    new : str
+        The attribute's new name.
+    negate : bool
+        The old attribute is the boolean array's negation.
+
+    Returns
+    -------
+    descriptor
+        To bind in the class body to the old name (``certified = deprecated_attribute("mask")``).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> class Split:
+    ...     mask = np.array([True, False])
+    ...     failed = deprecated_attribute("mask", negate=True)
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     Split().failed
+    array([False,  True])
+    >>> print(caught[0].category.__name__, caught[0].message)
+    DeprecationWarning Split.failed is deprecated: use ~Split.mask
+    """
+    return _DeprecatedAttribute(new, negate)
+
+
+class _DeprecatedAttribute:
+    """The descriptor of :func:`deprecated_attribute`."""
+
+    def __init__(self, new, negate):
+        self.new, self.negate = new, negate
+        self.__doc__ = f"Deprecated alias of {'~' if negate else ''}:attr:`{new}` (the same value)."
+
+    def __get__(self, obj, owner=None):
+        if obj is None:
+            return self
+        cls = type(obj)
+        # The name is looked up here, not kept by __set_name__: a NamedTuple copies its class body into a
+        # new class without calling __set_name__ (Python 3.11).
+        old = next(k for c in cls.__mro__ for k, v in vars(c).items() if v is self)
+        new = f"{'~' if self.negate else ''}{cls.__name__}.{self.new}"
+        # stacklevel 2: the warning points at the caller's line, the one to change
+        warnings.warn(f"{cls.__name__}.{old} is deprecated: use {new}", DeprecationWarning, 2)
+        value = getattr(obj, self.new)
+        return ~value if self.negate else value
 
 
 def python_random(rng):

@@ -79,7 +79,7 @@ def figure(ctx, med):
         noisy = camera.add_noise(clean, sigma, rng)
         cal = parallelepiped.calibrate_box(noisy)
         _draw_box(ax, clean, "k", "true box")
-        if cal.valid:
+        if cal.mask:
             fitted = parallelepiped.project_box(cal.matrix(), cal.R, cal.centre, cal.dims)
             _draw_box(ax, fitted, "C3", f"fitted (f = {float(cal.f):.1f})")
         ax.plot(*noisy.T, "o", ms=4, color="C0", label="noisy vertices")

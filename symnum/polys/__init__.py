@@ -19,7 +19,7 @@ Examples
 >>> from symnum import polys
 >>> system, gens = polys.systems.katsura(3)
 >>> sol = polys.solve_system(system, gens, rng=0)
->>> len(sol), bool(sol.certified.all()), bool(sol.residuals.max() < 1e-12)
+>>> len(sol), bool(sol.mask.all()), bool(sol.residuals.max() < 1e-12)
 (8, True, True)
 """
 

@@ -458,7 +458,7 @@ def solve(t, gens, polish=True, tol=1e-10, threads=1, timeout=None):
         degree, found = roots(out, n, isolate=isolate)
         mult = np.ones(len(found), dtype=int)
         sol = _finish(found, mult, t, gens, len(found), polish, None, tol, "msolve", None, bezout, exact=True)
-        if sol.certified.all():
+        if sol.mask.all():
             break
     sol.info["msolve"] = {
         "degree": degree,

@@ -249,7 +249,7 @@ def _solve_matrices(t, gens, method, rng, polish, dps, tol, linear_form, budget,
         if method == "auto" and exact:
             return by_groebner(f"{type(exc).__name__}: {exc}")
         raise
-    if method == "auto" and exact and not out.certified.all():
+    if method == "auto" and exact and not out.mask.all():
         # unverified or multiple roots: the Gröbner route has exact multiplicities (x² − 10¹², y² − 10⁻⁶x
         # came back from the Macaulay route as two "double" roots with y = 0)
         return by_groebner("the matrix route left roots uncertified")
@@ -277,7 +277,7 @@ def _delegate(t, gens, polish, tol, by_groebner):
         out = msolve.solve(t, gens, polish=polish, tol=tol)
     except (PositiveDimensionalError, InconsistentSystemError, msolve.MsolveError, SolverBudgetError) as exc:
         return by_groebner(f"msolve: {type(exc).__name__}: {exc}")
-    if out.info["msolve"]["degree"] != len(out) or not out.certified.all():
+    if out.info["msolve"]["degree"] != len(out) or not out.mask.all():
         return by_groebner(
             "msolve's roots: multiple or uncertified ones (the Gröbner route has exact multiplicities)"
         )

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import mpmath
 import numpy as np
 
+from symnum._compat import deprecated_attribute, renamed_keywords
 from symnum.numbers import SYMBOLIC
 
 from . import _core
@@ -19,6 +20,7 @@ CONVERGED = 1e-8  # last Newton step, relative to 1 + |ζ|, for a root to be cer
 MAX_CONDITION = 1e12  # Jacobian condition number beyond which a simple root is not certified
 
 
+@renamed_keywords(certified="mask")
 @dataclass
 class Solutions:
     """All roots found, with their quality figures (DESIGN.md "honest numerics").
@@ -37,9 +39,10 @@ class Solutions:
         multiple root.
     multiplicity : numpy.ndarray of int (k,)
         Multiplicity of each root in the quotient; they add up to :attr:`dimension`.
-    certified : numpy.ndarray of bool (k,)
-        Simple root, residual ≤ tol, Newton converged and isolated from the other roots. Also
-        :attr:`mask` (the name every batched symnum result uses); :attr:`reason` says why a root is not.
+    mask : numpy.ndarray of bool (k,)
+        True for a certified root: simple, residual ≤ tol, Newton converged and isolated from the other
+        roots (the validity word of every batched symnum result); :attr:`reason` says why a root is not.
+        ``certified`` is its deprecated alias (attribute and keyword).
     dimension : int
         dim A = number of roots counted with multiplicity (the quotient dimension).
     bezout : int
@@ -50,7 +53,7 @@ class Solutions:
     steps : numpy.ndarray (k,) or None
         Size of the last Newton step of each root (inf when not polished or a basin jump).
     tol : float or None
-        The backward-error threshold of :attr:`certified`.
+        The backward-error threshold of :attr:`mask`.
     radius : numpy.ndarray (k,) or None
         Half-width r of the box ζ ± r (real and imaginary part of every coordinate) that the Krawczyk
         test (:mod:`.certify`) proved to hold exactly one root, disjoint from the other boxes; inf where
@@ -64,7 +67,7 @@ class Solutions:
     residuals: np.ndarray
     condition: np.ndarray
     multiplicity: np.ndarray
-    certified: np.ndarray
+    mask: np.ndarray
     gens: tuple
     dimension: int
     bezout: int
@@ -79,10 +82,7 @@ class Solutions:
     def __len__(self):
         return len(self.roots)
 
-    @property
-    def mask(self):
-        """True for a certified root (:attr:`certified`): the validity convention of symnum's results."""
-        return self.certified
+    certified = deprecated_attribute("mask")
 
     @property
     def reason(self):
@@ -107,7 +107,7 @@ class Solutions:
                 )
             if self.radius is not None and self.multiplicity[i] == 1 and not np.isfinite(self.radius[i]):
                 why.append("the Krawczyk test proved no box holding exactly this root")
-            if not self.certified[i] and not why:
+            if not self.mask[i] and not why:
                 why.append("not certified")
             out.append("; ".join(why))
         return np.array(out if out else [], dtype=str)
@@ -116,10 +116,10 @@ class Solutions:
         """Number of uncertified roots within 1e-2 (1 + |ζ_i|) of root ``i`` (itself included; 0 if it is
         certified): the eigenvalues of an m-fold root spread by ≈ ε^{1/m}, often beyond the 1e-5 at which
         they are merged into one root of multiplicity m."""
-        if self.certified[i]:
+        if self.mask[i]:
             return 0
         dist = np.abs(self.roots - self.roots[i]).max(axis=1)
-        return int(np.sum(~self.certified & (dist <= 1e-2 * (1 + np.abs(self.roots[i]).max()))))
+        return int(np.sum(~self.mask & (dist <= 1e-2 * (1 + np.abs(self.roots[i]).max()))))
 
     @property
     def boxes(self):
@@ -181,7 +181,7 @@ class Solutions:
     def __repr__(self):
         return (
             f"Solutions({len(self)} roots, dimension {self.dimension}, "
-            f"{int(self.certified.sum())} certified, "
+            f"{int(self.mask.sum())} certified, "
             f"max residual {np.max(self.residuals, initial=0):.1e}, method={self.method!r})"
         )
 

@@ -110,7 +110,7 @@ def solve_system(
     Roots six orders of magnitude apart, by the Gröbner route, each proven by the Krawczyk test:
 
     >>> sol = solve_system([x**2 - 10**12, y**2 - sp.Rational(1, 10**6) * x], [x, y], method="groebner")
-    >>> len(sol), bool(sol.certified.all()), sorted(np.round(sol.roots[:, 1] ** 2, 6).real.tolist())
+    >>> len(sol), bool(sol.mask.all()), sorted(np.round(sol.roots[:, 1] ** 2, 6).real.tolist())
     (4, True, [-1.0, -1.0, 1.0, 1.0])
     """
     if method not in METHODS:

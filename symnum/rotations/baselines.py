@@ -16,7 +16,7 @@ from math import comb
 
 import numpy as np
 
-from symnum._compat import deprecated_alias
+from symnum._compat import deprecated_alias, deprecated_attribute
 from symnum.algebra import Algebra
 
 
@@ -362,9 +362,9 @@ class InvariantSplit:
     rotor_input_error : ndarray, shape ``batch``
         ``‖R − M(rotor)‖_F`` for the input rotor built by :func:`symnum.algebra.matrix_to_rotor`, to tell
         the split's error from the rotor construction's.
-    failed : ndarray of bool, shape ``batch``
-        Where clifford's code raises (``ValueError: multivector has no left-inverse``); :attr:`mask` is its
-        negation, the house's validity word (True = the split ran).
+    mask : ndarray of bool, shape ``batch``
+        True where the split ran, False where clifford's code raises (``ValueError: multivector has no
+        left-inverse``): the house's validity word. ``failed`` is its deprecated alias (``~mask``).
     even_masks : ndarray
     """
 
@@ -374,13 +374,10 @@ class InvariantSplit:
     rotor_error: np.ndarray
     error: np.ndarray
     rotor_input_error: np.ndarray
-    failed: np.ndarray
+    mask: np.ndarray
     even_masks: np.ndarray
 
-    @property
-    def mask(self):
-        """True where the split ran (``~failed``; DESIGN.md: ``mask`` in every batched result)."""
-        return ~self.failed
+    failed = deprecated_attribute("mask", negate=True)
 
     def reconstruct(self):
         """``Π plane_rotation(u_i, v_i, θ_i)``, shape ``batch + (n, n)`` (NaN where the split failed)."""
@@ -587,8 +584,8 @@ def invariant_split_rotation(matrix, det_check=True):
     >>> s = invariant_split_rotation(r)
     >>> np.sort(np.abs(s.angles)).round(12), bool(s.error < 1e-12), bool(s.rotor_error < 1e-12)
     (array([0.4, 1.3]), True, True)
-    >>> bool(invariant_split_rotation(rotations_from_angles([0.7, 0.7], np.eye(4))).failed)  # isoclinic
-    True
+    >>> bool(invariant_split_rotation(rotations_from_angles([0.7, 0.7], np.eye(4))).mask)  # isoclinic
+    False
     """
     from symnum.algebra import matrix_to_rotor, rotor_to_matrix
 
@@ -629,7 +626,7 @@ def invariant_split_rotation(matrix, det_check=True):
         rotor_error.reshape(batch),
         np.full(batch, np.nan),
         rotor_input_error.reshape(batch),
-        failed.reshape(batch),
+        ~failed.reshape(batch),
         alg.even,
     )
     out.error = np.linalg.norm(m - out.reconstruct(), axis=(-2, -1))

@@ -6,6 +6,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from symnum._compat import deprecated_attribute
+
 from .box_model import CODES, EDGES
 from .camera import hartley_normaliser
 
@@ -109,19 +111,17 @@ def focal_from_vanishing(i, j, k):
 
 
 class VanishingIntrinsics(NamedTuple):
-    """What :func:`intrinsics_from_vanishing` returns: ``f, u0, v0, valid, reason`` (a tuple, as before), and
-    :attr:`mask`, the house's validity word (the same array as ``valid``)."""
+    """What :func:`intrinsics_from_vanishing` returns: ``f, u0, v0, mask, reason`` (a tuple, as before),
+    ``mask`` True where f, u_0, v_0 are valid (DESIGN.md: ``mask`` in every batched result); ``valid`` is
+    its deprecated alias."""
 
     f: np.ndarray
     u0: np.ndarray
     v0: np.ndarray
-    valid: np.ndarray
+    mask: np.ndarray
     reason: np.ndarray
 
-    @property
-    def mask(self):
-        """True where f, u_0, v_0 are valid (``valid``; DESIGN.md: ``mask`` in every batched result)."""
-        return self.valid
+    valid = deprecated_attribute("mask")
 
 
 def intrinsics_from_vanishing(v):
@@ -130,10 +130,11 @@ def intrinsics_from_vanishing(v):
     Returns
     -------
     VanishingIntrinsics
-        The tuple ``(f, u0, v0, valid, reason)``, also by name, with ``mask`` (= ``valid``):
+        The tuple ``(f, u0, v0, mask, reason)``, also by name:
     f, u0, v0 : ndarray
         NaN where not valid.
-    valid : ndarray of bool
+    mask : ndarray of bool
+        True where f, u_0, v_0 are valid.
     reason : ndarray of str
         "vanishing point at infinity" (Prop. 55 needs three finite ones: a direction parallel to the
         image plane leaves p undetermined), "collinear vanishing points", "non-positive f²" (the triangle

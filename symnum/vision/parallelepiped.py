@@ -22,13 +22,15 @@ Examples
 >>> box = random_box(np.random.default_rng(1))
 >>> pts = project_box(square_pixel_matrix(*TRUE_INTRINSICS), *box)
 >>> cal = calibrate_box(pts)
->>> bool(cal.valid), np.round([cal.f, cal.u0, cal.v0], 4).tolist()
+>>> bool(cal.mask), np.round([cal.f, cal.u0, cal.v0], 4).tolist()
 (True, [1345.7805, 261.3579, 201.1541])
 """
 
 from dataclasses import dataclass
 
 import numpy as np
+
+from symnum._compat import deprecated_attribute, renamed_keywords
 
 from .box_fit import (
     Refinement,
@@ -81,6 +83,7 @@ __all__ = [
 ]
 
 
+@renamed_keywords(valid="mask")
 @dataclass(frozen=True)
 class BoxCalibration:
     """The result of :func:`calibrate_box`, batched over the leading axes of the points.
@@ -103,11 +106,12 @@ class BoxCalibration:
         ``points[..., order[l], :]`` is the image of model vertex l.
     converged : ndarray of bool
         The refinement stopped on a tolerance (not on the evaluation budget).
-    valid : ndarray of bool
-        Also :attr:`mask` (the name every batched symnum result uses); :attr:`residual` is ``r2``.
+    mask : ndarray of bool
+        True where the instance gives a camera (the validity word of every batched symnum result);
+        :attr:`residual` is ``r2``. ``valid`` is its deprecated alias (attribute and keyword).
     reason : ndarray of str
-        "" when valid, else why there is no camera ("vanishing point at infinity", "non-positive f²",
-        "collinear vanishing points", "not finite", "no labelling gives a camera").
+        "" where :attr:`mask` is True, else why there is no camera ("vanishing point at infinity",
+        "non-positive f²", "collinear vanishing points", "not finite", "no labelling gives a camera").
     """
 
     f: np.ndarray
@@ -124,13 +128,10 @@ class BoxCalibration:
     dims: np.ndarray
     order: np.ndarray
     converged: np.ndarray
-    valid: np.ndarray
+    mask: np.ndarray
     reason: np.ndarray
 
-    @property
-    def mask(self):
-        """True where the instance gives a camera (:attr:`valid`)."""
-        return self.valid
+    valid = deprecated_attribute("mask")
 
     @property
     def residual(self):
@@ -139,7 +140,7 @@ class BoxCalibration:
 
     def matrix(self):
         """K = [[f, 0, u_0], [0, f, v_0], [0, 0, 1]] of the refined camera (NaN where not valid)."""
-        return np.where(self.valid[..., None, None], square_pixel_matrix(self.f, self.u0, self.v0), np.nan)
+        return np.where(self.mask[..., None, None], square_pixel_matrix(self.f, self.u0, self.v0), np.nan)
 
 
 def calibrate_box(points, order="given"):
@@ -169,10 +170,10 @@ def calibrate_box(points, order="given"):
     >>> K = square_pixel_matrix(*TRUE_INTRINSICS)
     >>> noisy = add_noise(project_box(K, *random_box(rng)), 0.01, rng)
     >>> cal = calibrate_box(noisy)
-    >>> bool(cal.valid and cal.r2 <= cal.r1), bool(abs(cal.f - 1345.7805) < 100)
+    >>> bool(cal.mask and cal.r2 <= cal.r1), bool(abs(cal.f - 1345.7805) < 100)
     (True, True)
     >>> cal = calibrate_box(project_box(K, np.eye(3), [0.0, 0, 10], [1.0, 1, 1]))
-    >>> bool(cal.valid), str(cal.reason), float(cal.f)
+    >>> bool(cal.mask), str(cal.reason), float(cal.f)
     (False, 'vanishing point at infinity', nan)
     """
     points = np.asarray(points, dtype=float)
@@ -186,7 +187,7 @@ def calibrate_box(points, order="given"):
     nan = np.where(valid, 0.0, np.nan)
     linear = {"f_linear": f + nan, "u0_linear": u0 + nan, "v0_linear": v0 + nan, "r1": r1 + nan}
     refined = _refine_all(points, valid, (f, u0, v0), R, centre, dims)
-    return BoxCalibration(**linear, **refined, order=order, valid=valid, reason=reason)
+    return BoxCalibration(**linear, **refined, order=order, mask=valid, reason=reason)
 
 
 def _refine_all(points, valid, cam, R, centre, dims):
@@ -276,7 +277,7 @@ def box_trial(rng, sigma, distance=20.0, intrinsics=TRUE_INTRINSICS):
         "err_f_linear": float(abs(cal.f_linear - f0) / f0),
         "err_f": float(abs(cal.f - f0) / f0),
         "std_f": float(cal.std[..., 0]),
-        "valid": bool(cal.valid),
+        "valid": bool(cal.mask),
         "reason": str(cal.reason),
     }
     return row

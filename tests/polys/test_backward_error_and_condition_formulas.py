@@ -51,7 +51,7 @@ def test_scale_at_mpmath_points_is_the_printed_formula(point):
 def test_condition_of_a_root_inside_the_unit_box():
     # at ζ = ±(1/√2, 1/√2), ρ = 1: D = diag(3, 2), and D⁻¹ J has orthogonal rows of norms 2/3 and 1/√2
     sol = polys.solve_system(SYSTEM, [X, Y])
-    assert len(sol) == 2 and sol.certified.all()
+    assert len(sol) == 2 and sol.mask.all()
     a = 1 / sp.sqrt(2)
     for sign in (1, -1):
         zeta = (sign * a, sign * a)

@@ -27,14 +27,14 @@ def test_a_basin_jump_onto_a_large_root_is_undone():
         raw = [[root * 0.97], [root * 1.03]]  # both polish to `root`
         sol = _finish_exact((X - root) * (X + 2 * root), raw)
         np.testing.assert_array_equal(sol.roots, np.array(raw, dtype=complex))
-        assert np.all(np.isinf(sol.steps)) and not sol.certified.any()
+        assert np.all(np.isinf(sol.steps)) and not sol.mask.any()
         assert all("Newton did not converge" in r for r in sol.reason)
 
 
 def test_roots_newton_keeps_apart_are_polished():
     sol = _finish_exact((X - 3) * (X + 6), [[3 * 0.97], [-6 * 1.03]])
     np.testing.assert_allclose(sol.roots[:, 0], [3, -6], rtol=1e-15)
-    assert sol.certified.all()
+    assert sol.mask.all()
 
 
 def test_real_mask_agrees_with_sympy():

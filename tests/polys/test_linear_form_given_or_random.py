@@ -39,4 +39,4 @@ def test_a_separating_form_given_makes_the_result_independent_of_the_seed():
 def test_a_form_that_collides_at_two_roots_is_replaced(method):
     # y - x is 1 at (1, 2) and at (-2, -1): its eigenvectors there are not unique
     sol = polys.solve_system(SYSTEM, [X, Y], rng=0, linear_form=[0, -1, 1], method=method)
-    assert _as_set(sol) == ROOTS and sol.certified.all()
+    assert _as_set(sol) == ROOTS and sol.mask.all()

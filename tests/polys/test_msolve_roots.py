@@ -104,7 +104,7 @@ needs_msolve = pytest.mark.skipif(
 def test_msolve_route_approximates_w_and_certifies():
     system, gens = systems.katsura(5)
     sol = polys.solve_system(system, gens, method="msolve")
-    assert len(sol) == 32 and sol.certified.all()
+    assert len(sol) == 32 and sol.mask.all()
     assert sol.info["msolve"]["roots of w"] == "approximated"
 
 
@@ -115,5 +115,5 @@ def test_a_wrong_approximation_falls_back_to_the_isolation(monkeypatch):
     monkeypatch.setattr(msolve, "aberth", lambda f, z, **kw: np.full(len(z), z[0]))
     system, gens = systems.reimer(3)
     sol = polys.solve_system(system, gens, method="msolve")
-    assert len(sol) == 12 and sol.certified.all()
+    assert len(sol) == 12 and sol.mask.all()
     assert sol.info["msolve"]["roots of w"] == "isolated"

@@ -13,7 +13,7 @@ X, Y = sp.symbols("x y")
 
 
 def _uncertified(sol):
-    return dataclasses.replace(sol, certified=np.zeros(len(sol), dtype=bool))
+    return dataclasses.replace(sol, mask=np.zeros(len(sol), dtype=bool))
 
 
 def test_isolated_uncertified_roots_are_not_called_a_cluster():

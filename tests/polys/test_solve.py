@@ -53,7 +53,7 @@ def test_solve_system_end_to_end(n, want):
     system, gens = systems.katsura(n)
     for seed in range(3):
         sol = polys.solve_system(system, gens, rng=seed)
-        assert len(sol) == want and sol.certified.all() and sol.residuals.max() <= 1e-10
+        assert len(sol) == want and sol.mask.all() and sol.residuals.max() <= 1e-10
         assert sol.roots.shape == (want, n + 1) and sol.method == "macaulay"
     nsol = polys.solve_system(system, gens, method="nullspace", rng=0)
     assert len(nsol) == want and nsol.residuals.max() <= 1e-10
@@ -62,7 +62,7 @@ def test_solve_system_end_to_end(n, want):
 def test_noon3_auto_falls_back_to_nullspace():
     system, gens = systems.noon(3)
     sol = polys.solve_system(system, gens, rng=0)
-    assert sol.method == "nullspace" and len(sol) == 21 and sol.bezout == 27 and sol.certified.all()
+    assert sol.method == "nullspace" and len(sol) == 21 and sol.bezout == 27 and sol.mask.all()
     with pytest.raises(polys.SingularBlockError):
         polys.solve_system(system, gens, method="macaulay")
 
@@ -100,7 +100,7 @@ def test_multiplicity_of_example1():
     f = 13 * x**2 + 8 * x * y + 4 * y**2 - 8 * x - 8 * y + 2
     g = x**2 + x * y - x - sp.Rational(1, 6)
     sol = polys.solve_system([f, g], [x, y], rng=3)
-    assert sol.multiplicity.tolist() == [2, 2] and not sol.certified.any() and sol.dimension == 4
+    assert sol.multiplicity.tolist() == [2, 2] and not sol.mask.any() and sol.dimension == 4
     assert np.allclose(np.sort(sol.roots[:, 0].real), [-1 / 3, 1 / 3], atol=1e-6)
 
 
@@ -114,4 +114,4 @@ def test_given_linear_form_with_collisions_is_replaced():
     x, y = sp.symbols("x y")
     system = [x**2 - 1, y**2 - 4]  # f0 = x takes each value at two roots
     sol = polys.solve_system(system, [x, y], linear_form=[0, 1, 0], rng=0)
-    assert len(sol) == 4 and sol.certified.all()
+    assert len(sol) == 4 and sol.mask.all()

@@ -18,7 +18,7 @@ def family(name, n):
 def _check_complete(sol, system, gens, count):
     """`count` distinct roots, all certified with backward error ≤ 1e-10, and they are roots."""
     assert len(sol) == count == sol.dimension
-    assert sol.certified.all(), sol.reason[~sol.certified]
+    assert sol.mask.all(), sol.reason[~sol.mask]
     assert sol.residuals.max() <= 1e-10
     ev = PolyEval(_core.terms(system, gens), len(gens))
     assert ev.backward_error(sol.roots).max() <= 1e-10
@@ -80,7 +80,7 @@ def test_roots_six_orders_of_magnitude_apart():
     want = np.array([[1e6, 1], [1e6, -1], [-1e6, 1j], [-1e6, -1j]])
     for method in ("auto", "groebner"):
         sol = polys.solve_system(system, [X, Y], method=method, rng=0)
-        assert len(sol) == 4 and sol.certified.all() and sol.multiplicity.tolist() == [1] * 4
+        assert len(sol) == 4 and sol.mask.all() and sol.multiplicity.tolist() == [1] * 4
         dist = np.abs(sol.roots[:, None] - want[None]) / np.maximum(1, np.abs(want[None]))
         assert dist.max(axis=2).min(axis=0).max() <= 1e-12
 
@@ -90,7 +90,7 @@ def test_large_coefficients():
     system = [X**2 + 10**12 * Y - 3 * 10**12, 10**12 * Y**2 - 10**12]
     sol = polys.solve_system(system, [X, Y], rng=0)
     want = [(s * np.sqrt(2e12), 1) for s in (1, -1)] + [(s * np.sqrt(4e12), -1) for s in (1, -1)]
-    assert len(sol) == 4 and sol.certified.all()
+    assert len(sol) == 4 and sol.mask.all()
     for z in want:
         assert np.abs(sol.roots - np.array(z)).max(axis=1).min() <= 1e-9 * np.sqrt(4e12)
 
@@ -102,7 +102,7 @@ def test_triple_root_has_multiplicity_three():
         order = np.argsort(sol.roots[:, 0].real)
         assert sol.multiplicity[order].tolist() == [1, 3] and sol.dimension == 4
         assert np.allclose(sol.roots[order], [[-2, 4], [1, 1]], atol=1e-12)
-        assert sol.certified[order].tolist() == [True, False]
+        assert sol.mask[order].tolist() == [True, False]
         assert "multiple root (multiplicity 3)" in sol.reason[order][1]
 
 
@@ -183,7 +183,7 @@ def test_real_roots_are_isolated_in_certified_boxes():
     """x² + y² = 4, y = x² − 1: two real roots (±1.2496, 0.5616) and two complex ones."""
     system = [X**2 + Y**2 - 4, Y - X**2 + 1]
     sol = polys.solve_system(system, [X, Y], rng=0, real=True)
-    assert len(sol) == 2 and sol.certified.all() and sol.info["real"]["complete"]
+    assert len(sol) == 2 and sol.mask.all() and sol.info["real"]["complete"]
     assert np.all(sol.roots.imag == 0)
     y0 = (-1 + np.sqrt(13)) / 2
     boxes = sol.boxes
@@ -218,8 +218,8 @@ def test_seeded_random_dense_systems(seed):
     sol = polys.solve_system(system, gens, rng=0)
     count = int(np.prod(degrees))
     assert sol.dimension == count and len(sol) == count
-    assert sol.residuals.max() <= 1e-10 and (sol.certified | (sol.reason != "")).all()
-    assert sol.certified.sum() == count  # generic: every root simple and well separated
+    assert sol.residuals.max() <= 1e-10 and (sol.mask | (sol.reason != "")).all()
+    assert sol.mask.sum() == count  # generic: every root simple and well separated
 
 
 def _mono(gens, m):
@@ -242,7 +242,7 @@ def test_seeded_random_dense_systems_up_to_6_unknowns(seed):
     system = [sum(int(rng.integers(-9, 10)) * _mono(gens, m) for m in _monomials(n, d)) for d in degrees]
     sol = polys.solve_system(system, gens, rng=0)
     count = int(np.prod(degrees))
-    assert sol.dimension == count and len(sol) == count and sol.certified.all()
+    assert sol.dimension == count and len(sol) == count and sol.mask.all()
 
 
 needs_msolve = pytest.mark.skipif(
@@ -290,7 +290,7 @@ def test_msolve_errors_are_surfaced():
 def test_auto_delegates_large_systems_to_msolve_and_can_be_switched_off(monkeypatch):
     system, gens = systems.katsura(6)
     sol = polys.solve_system(system, gens, rng=0)
-    assert sol.info.get("delegated") == "msolve" and len(sol) == 64 and sol.certified.all()
+    assert sol.info.get("delegated") == "msolve" and len(sol) == 64 and sol.mask.all()
     monkeypatch.setenv("SYMNUM_MSOLVE", "off")
     assert not msolve.available()
     own = polys.solve_system(system, gens, rng=0)

@@ -108,7 +108,7 @@ def test_clifford_baseline_isoclinic_rotation_is_masked():
 
     r = np.stack([rotations_from_angles([0.4, 1.3], np.eye(4)), rotations_from_angles([0.7, 0.7], np.eye(4))])
     split = invariant_split_rotation(r)  # the isoclinic one: clifford refuses the left inverse
-    assert split.mask.tolist() == [True, False] and np.array_equal(split.mask, ~split.failed)
+    assert split.mask.tolist() == [True, False]
     assert split.error[0] < 1e-12
 
 
@@ -120,5 +120,5 @@ def test_intrinsics_from_vanishing_mask_is_valid():
 
     good = (K @ Rotation.from_rotvec([0.3, 0.5, 0.2]).as_matrix()).T  # row i: K R[:, i], all three finite
     out = intrinsics_from_vanishing(np.stack([good, np.array([[1.0, 0, 0], [0, 1, 1], [1, 1, 1]])]))
-    assert out.mask.tolist() == [True, False] and out.mask is out.valid
+    assert out.mask.tolist() == [True, False] and out[3] is out.mask  # the tuple's fourth entry
     assert out.reason[1] == "vanishing point at infinity" and np.isfinite(out.f[0]) and np.isnan(out.f[1])

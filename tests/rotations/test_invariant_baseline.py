@@ -19,7 +19,7 @@ COUNT = 20
 
 def _bad(split):
     """Per rotation: refused, or a planes reconstruction error above 1e-8."""
-    return split.failed | ~(split.error <= 1e-8)
+    return ~split.mask | ~(split.error <= 1e-8)
 
 
 def test_single_rotations_give_their_planes_and_angles():
@@ -27,7 +27,7 @@ def test_single_rotations_give_their_planes_and_angles():
     for n, angles, det_check in ((4, [0.3, 2.5], True), (6, [0.3, 1.1, 2.5], False)):
         basis = random_rotations(n, 5, rng)
         s = invariant_split_rotation(rotations_from_angles(angles, basis), det_check=det_check)
-        assert not s.failed.any()
+        assert s.mask.all()
         assert np.allclose(np.sort(np.abs(s.angles), -1), angles, atol=1e-10)
         assert s.error.max() < 1e-12 and s.rotor_error.max() < 1e-12
 
@@ -49,16 +49,16 @@ def test_left_inverse_determinant_on_the_even_subalgebra_is_cliffords():
 def test_generic_rotations_reconstruct(n):
     r = random_rotations(n, COUNT, np.random.default_rng(100 + n))
     plain = invariant_split_rotation(r, det_check=False)
-    assert not plain.failed.any()
+    assert plain.mask.all()
     assert plain.error.max() <= 1e-10 and plain.rotor_error.max() <= 1e-10, n
     assert plain.rotor_input_error.max() <= 1e-12
     faithful = invariant_split_rotation(r)
-    ok = ~faithful.failed
+    ok = faithful.mask
     assert np.array_equal(faithful.error[ok], plain.error[ok])
     if n <= 5:
         assert ok.all()
     if n == 8:  # measured: clifford's absolute 1e-12 threshold on det(L_D) (2^8 × 2^8) refuses them all
-        assert faithful.failed.all()
+        assert not faithful.mask.any()
 
 
 @pytest.mark.parametrize("n", [4, 5, 6])
@@ -70,11 +70,11 @@ def test_adversarial_kinds_ours_against_the_closed_form_split(n):
         faithful = invariant_split_rotation(r)
         plain = invariant_split_rotation(r, det_check=False)
         if kind in DEGENERATE:
-            assert faithful.failed.all(), kind  # D is singular to 1e-12: clifford refuses every one
+            assert not faithful.mask.any(), kind  # D is singular to 1e-12: clifford refuses every one
             assert _bad(plain).all(), kind  # without the refusal the split is wrong by O(1)
             assert np.nanmin(plain.error) > 1e-2, kind
         if kind == "near_pi":  # ⟨R⟩_0 ≈ 1e-12: λ_i ≈ −1e24, every D refused
-            assert faithful.failed.all()
+            assert not faithful.mask.any()
         if kind == "pi":
             # the last factor is R P^{-1}, so the rotor product is R to rounding even where a factor is
             # not simple (planes errors up to O(1) are then seen only by .error; see the benchmark)
@@ -82,7 +82,7 @@ def test_adversarial_kinds_ours_against_the_closed_form_split(n):
     # the generic kind that works: a near-π plane and distinct other angles in 4D (no equal pair)
     if n == 4:
         mixed = invariant_split_rotation(adv["mixed"], det_check=False)
-        assert not mixed.failed.any() and mixed.error.max() <= 1e-12
+        assert mixed.mask.all() and mixed.error.max() <= 1e-12
 
 
 @pytest.mark.slow
@@ -93,5 +93,5 @@ def test_adversarial_kinds_high_dimensions(n):
         for method in ("schur", "ga"):
             assert decompose(r, method, beta=0).error.max() <= 1e-12, (kind, method)
         if kind in DEGENERATE:
-            assert invariant_split_rotation(r).failed.all(), kind
+            assert not invariant_split_rotation(r).mask.any(), kind
             assert _bad(invariant_split_rotation(r, det_check=False)).all(), kind

@@ -89,7 +89,7 @@ def test_algorithm7_at_sigma_zero_reproduces_the_camera_with_zero_residuals():
     R, centre, dims = (np.stack(parts) for parts in zip(*boxes, strict=True))
     points = pp.project_box(K, R, centre, dims).reshape(2, 3, 8, 2)  # a (2, 3) batch
     cal = pp.calibrate_box(points)
-    assert cal.valid.shape == (2, 3) and cal.valid.all() and cal.converged.all()
+    assert cal.mask.shape == (2, 3) and cal.mask.all() and cal.converged.all()
     for got in (cal.f_linear, cal.f):
         np.testing.assert_allclose(got, F, rtol=1e-9)
     for got, want in ((cal.u0_linear, U0), (cal.v0_linear, V0), (cal.u0, U0), (cal.v0, V0)):
@@ -108,7 +108,7 @@ def test_with_noise_refinement_never_increases_the_residual_and_beats_the_fixed_
     for sigma in (0.01, 0.1, 0.5):
         points = np.stack([add_noise(pp.project_box(K, *pp.random_box(rng)), sigma, rng) for _ in range(8)])
         cal = pp.calibrate_box(points)
-        ok = cal.valid
+        ok = cal.mask
         assert ok.sum() >= 6
         assert (cal.r2[ok] <= cal.r1[ok]).all()
         assert (cal.r2[ok] <= pp.fixed_camera_residual(points[ok]) * (1 + 1e-9)).all()
@@ -150,7 +150,7 @@ def test_match_vertices_labels_shuffled_points():
 def test_direction_parallel_to_the_image_plane_is_reported_not_a_camera():
     # An axis-aligned box: two directions parallel to the image plane, vanishing points at infinity.
     cal = pp.calibrate_box(pp.project_box(K, np.eye(3), [0.1, 0.2, 10.0], [1.0, 2.0, 3.0]))
-    assert not cal.valid and cal.reason == "vanishing point at infinity"
+    assert not cal.mask and cal.reason == "vanishing point at infinity"
     assert np.isnan([cal.f, cal.u0, cal.v0, cal.f_linear, cal.r2]).all()
     assert np.isnan(cal.matrix()).all()
 
@@ -177,7 +177,7 @@ def test_bad_input_is_refused_with_a_clear_error():
     points = pp.project_box(K, *pp.random_box(np.random.default_rng(0)))
     points[3, 0] = np.nan
     cal = pp.calibrate_box(points)
-    assert not cal.valid and cal.reason == "not finite"
+    assert not cal.mask and cal.reason == "not finite"
 
 
 def test_refine_with_fixed_camera_keeps_the_camera():
@@ -198,6 +198,6 @@ def test_reported_standard_error_of_f_matches_the_spread_of_f():
     rng = np.random.default_rng(9)
     clean = pp.project_box(K, *pp.random_box(rng))
     cal = pp.calibrate_box(np.stack([add_noise(clean, 0.01, rng) for _ in range(40)]))
-    assert cal.valid.all()
+    assert cal.mask.all()
     z = (cal.f - F) / cal.std[:, 0]
     assert 0.6 < np.sqrt(np.mean(z**2)) < 1.6
