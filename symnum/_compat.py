@@ -183,18 +183,28 @@ class _DeprecatedAttribute:
         self.new, self.negate = new, negate
         self.__doc__ = f"Deprecated alias of {'~' if negate else ''}:attr:`{new}` (the same value)."
 
-    def __get__(self, obj, owner=None):
-        if obj is None:
-            return self
+    def _message(self, obj):
         cls = type(obj)
         # The name is looked up here, not kept by __set_name__: a NamedTuple copies its class body into a
         # new class without calling __set_name__ (Python 3.11).
         old = next(k for c in cls.__mro__ for k, v in vars(c).items() if v is self)
-        new = f"{'~' if self.negate else ''}{cls.__name__}.{self.new}"
+        return (
+            f"{cls.__name__}.{old} is deprecated: use {'~' if self.negate else ''}{cls.__name__}.{self.new}"
+        )
+
+    def __get__(self, obj, owner=None):
+        if obj is None:
+            return self
         # stacklevel 2: the warning points at the caller's line, the one to change
-        warnings.warn(f"{cls.__name__}.{old} is deprecated: use {new}", DeprecationWarning, 2)
+        warnings.warn(self._message(obj), DeprecationWarning, 2)
         value = getattr(obj, self.new)
         return ~value if self.negate else value
+
+    def __set__(self, obj, value):
+        # A data descriptor: an assignment to the old name sets the new one (a frozen result refuses it),
+        # rather than an instance attribute that would hide it from then on.
+        warnings.warn(self._message(obj), DeprecationWarning, 2)
+        setattr(obj, self.new, np.logical_not(value) if self.negate else value)
 
 
 def python_random(rng):

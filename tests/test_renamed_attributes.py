@@ -108,6 +108,12 @@ def test_deprecated_attribute_on_a_dataclass_and_a_named_tuple():
     p = Pair(np.array([False]))
     assert _old(p, "ok", r"^Pair\.ok is deprecated: use Pair\.mask$") is p.mask
     assert Result.ok.__doc__ == "Deprecated alias of :attr:`mask` (the same value)."
+    # an assignment to the old name sets the new one, not an attribute that would hide it
+    with pytest.warns(DeprecationWarning, match=r"^Result\.bad is deprecated: use ~Result\.mask$"):
+        r.bad = [True, True, False]
+    assert r.mask.tolist() == [False, False, True] and "bad" not in vars(r)
+    with pytest.warns(DeprecationWarning), pytest.raises(AttributeError):
+        p.ok = np.array([True])  # a tuple's field cannot be set, by either name
     assert [f.name for f in dataclasses.fields(Result)] == ["mask"]  # the alias is no field
 
 
