@@ -26,9 +26,12 @@ What the three former mechanisms needed in common (issue 18, item 4), and so wha
   (``tidy``) and the eigenvalues of a symmetric matrix with their multiplicities (``eig``).
 
 The FLINT rings of the exact engine (:mod:`symnum.polys.ring`) have their coefficient domains' contexts
-:data:`ZZ`, :data:`QQ` and :func:`GF` (``fmpz``, ``fmpq``, ``nmod`` and their matrices): exact conversion
-that refuses what lies outside the domain, square roots of squares only, FLINT's linear solves; ``eig``
-refused (eigenvalues are algebraic numbers). :func:`domain_context` names them as the rings do.
+:data:`ZZ`, :data:`QQ` and :func:`GF` (``fmpz``, ``fmpq``, ``nmod`` and their matrices), and a ring with
+parameters the field ℚ(u)'s (:class:`RationalFunctionField`): exact conversion that refuses what lies
+outside the domain, square roots of squares only, FLINT's linear solves (fraction-free elimination in ℤ[u]
+over ℚ(u)); ``eig`` refused (eigenvalues are algebraic). They live in :mod:`symnum.numbers_flint`, and are
+importable from here; :func:`domain_context` names them as the rings do, and :func:`context_of` tells them
+from FLINT numbers.
 
 Tolerances: ``FLOAT.tol = 1e-8`` and ``MPMath.tol = 10^(−dps/2)``, about the square root of the unit
 roundoff. Two numeric eigenvalues closer than ``tol`` are taken as one: the error is then ``O(gap)``, and
@@ -48,71 +51,37 @@ Examples
 """
 
 import contextlib
-import functools
 import math
-import numbers
 from fractions import Fraction
 
 import flint
 import mpmath
 import numpy as np
 import sympy
-from flint.utils.flint_exceptions import DomainError as _FlintDomainError
 from sympy.polys.matrices import DomainMatrix
 
+from symnum._numbers_base import NumberContext
 from symnum._sympy import as_sympy
+from symnum.numbers_flint import (
+    GF,
+    QQ,
+    ZZ,
+    FlintDomain,
+    IntegerRing,
+    PrimeField,
+    RationalField,
+    RationalFunctionField,
+    as_fraction,
+    domain_context,
+    domain_of,
+)
 
 __all__ = ["EXACT", "FLOAT", "MPMATH", "SYMBOLIC", "GF", "QQ", "ZZ", "Exact", "Float", "FlintDomain",
-           "IntegerRing", "MPMath", "NumberContext", "PrimeField", "RationalField", "as_fraction", "context",
-           "context_of", "domain_context", "matrix_context"]  # fmt: skip
+           "IntegerRing", "MPMath", "NumberContext", "PrimeField", "RationalField",
+           "RationalFunctionField", "as_fraction", "context", "context_of", "domain_context", "domain_of",
+           "matrix_context"]  # fmt: skip
 
 _MPNUMBER = mpmath.ctx_mp_python.mpnumeric
-
-
-class NumberContext:
-    """What an algorithm asks of its numbers; the subclasses are the number systems.
-
-    Attributes
-    ----------
-    name : str
-        ``"exact"``, ``"symbolic"``, ``"float"`` or ``"mpmath"`` (the ``kind=`` spelling).
-    exact : bool
-        True when arithmetic is exact (a zero is a zero, no tolerance).
-    tol : number
-        Below this magnitude a numeric value counts as zero (module doc: where the defaults come from).
-
-    Methods
-    -------
-    convert(x)
-        `x` as a number of the context (expressions with free symbols are kept as they are).
-    is_zero(x, scale=1, anywhere=False)
-        Zero test: ``|x| <= tol · scale`` (a zero `scale` counts as 1) for numbers, everywhere on an array
-        (somewhere with ``anywhere=True``); exactly for exact contexts.
-    negative(x), size(x)
-        Sign, and a value to order real numbers by.
-    sqrt(x), cos(x), sin(x), acos(x), atan2(y, x), pi
-        The elementary functions (elementwise on float arrays).
-    tidy(x)
-        `x` simplified (exact contexts) or as it is.
-    zeros(rows, cols), solve(a, b), eig(a)
-        A zero matrix of the context's type, ``a⁻¹ b`` by LU, and the eigenvalues of a symmetric matrix
-        as ``[(value, multiplicity), …]``, largest first.
-    """
-
-    name = None
-    exact = False
-    tol = 0
-
-    def __repr__(self):
-        return self.name.upper()
-
-    def negative(self, x):
-        """True when the real number `x` is negative."""
-        return self.size(x) < 0
-
-    def tidy(self, x):
-        """`x` in its simplest form (exact contexts simplify; numeric ones return `x`)."""
-        return x
 
 
 class Exact(NumberContext):
@@ -276,6 +245,8 @@ class Float(NumberContext):
             return complex(x)
         if isinstance(x, (mpmath.mpf, Fraction)):
             return float(x)
+        if isinstance(x, (flint.fmpz, flint.fmpq)):
+            return float(as_fraction(x))  # Fraction's float: the nearest double
         if isinstance(x, sympy.Basic) and not x.free_symbols:
             if x.is_real:
                 return float(x)
@@ -396,7 +367,8 @@ class MPMath(NumberContext):
         with self._digits():
             if isinstance(x, sympy.Rational):
                 return mpmath.mpf(int(x.p)) / int(x.q)
-            if isinstance(x, Fraction):
+            if isinstance(x, (Fraction, flint.fmpz, flint.fmpq)):
+                x = as_fraction(x)
                 return mpmath.mpf(x.numerator) / x.denominator
             if isinstance(x, sympy.Basic):
                 return x if x.free_symbols else mpmath.mpmathify(x.evalf(self.dps + 5))
@@ -424,187 +396,6 @@ class MPMath(NumberContext):
         with self._digits():
             values, _ = mpmath.eigsy(mpmath.matrix(a))
             return _clusters(sorted(values, reverse=True), self.tol)
-
-
-def as_fraction(x):
-    """`x` as a ``Fraction``: ints, Fractions, SymPy and FLINT rationals; ``TypeError`` for anything else
-    (floats included: a FLINT domain holds exact numbers only).
-
-    Examples
-    --------
-    >>> as_fraction(sympy.Rational(-2, 6)), as_fraction(flint.fmpz(3))
-    (Fraction(-1, 3), Fraction(3, 1))
-    """
-    if isinstance(x, sympy.Basic):
-        if not x.is_Rational:
-            raise TypeError(f"{x} is not a rational number")
-        return Fraction(int(x.p), int(x.q))
-    if isinstance(x, flint.fmpq):
-        return Fraction(int(x.p), int(x.q))
-    if isinstance(x, (flint.fmpz, flint.nmod)):
-        return Fraction(int(x))
-    if isinstance(x, bool) or not isinstance(x, numbers.Rational):
-        raise TypeError(f"{x!r} is not an exact rational number")
-    return Fraction(x)
-
-
-class FlintDomain(NumberContext):
-    """The exact coefficient domains of symnum's FLINT rings (:mod:`symnum.polys.ring`): ℤ, ℚ and 𝔽ₚ, their
-    numbers python-flint's ``fmpz``, ``fmpq``, ``nmod`` and their matrices ``fmpz_mat``, ``fmpq_mat``,
-    ``nmod_mat``.
-
-    What exists over the domain and nothing else: exact conversion (a number outside the domain is refused,
-    not rounded), exact square roots (of squares only), linear solves by FLINT. The elementary functions
-    and eigenvalues leave the domain (the eigenvalues of a rational matrix are algebraic numbers): for them
-    :meth:`eig` says to use :data:`EXACT` or :data:`FLOAT`, and ``cos`` & co. are not defined.
-    """
-
-    exact = True
-    tol = 0
-
-    def is_zero(self, x, scale=1, anywhere=False):
-        """True when `x` is 0 (exactly; `scale` and `anywhere` do not apply)."""
-        return x == 0
-
-    def size(self, x):
-        return x
-
-    def sqrt(self, x):
-        """The square root of `x` in the domain; ``ValueError`` when `x` is not a square there."""
-        try:
-            return self.convert(x).sqrt()
-        except _FlintDomainError:
-            raise ValueError(f"sqrt: {x} is not a square in {self!r}") from None
-
-    def eig(self, a):
-        raise ValueError(
-            f"eig: the eigenvalues of a matrix over {self!r} are algebraic numbers, not elements of "
-            f"{self!r}; use EXACT.eig (closed form) or FLOAT.eig"
-        )
-
-    def _matrix(self, *args):
-        return self._matrix_type(*args)
-
-    def matrix(self, rows):
-        """`rows` (a list of rows, or a FLINT matrix) as a matrix of the domain."""
-        if isinstance(rows, self._matrix_type):
-            return rows
-        return self._matrix([[self.convert(v) for v in r] for r in rows])
-
-    def zeros(self, rows, cols):
-        return self._matrix(rows, cols)
-
-    def solve(self, a, b):
-        """``a⁻¹ b`` by FLINT (``ZeroDivisionError`` when `a` is singular); `a`, `b` matrices or lists of
-        rows."""
-        return self.matrix(a).solve(self.matrix(b))
-
-
-class IntegerRing(FlintDomain):
-    """ℤ (``fmpz``); a linear solve is over ℚ, the fraction field (``fmpz_mat.solve``: an ``fmpq_mat``).
-
-    Examples
-    --------
-    >>> ZZ.convert(sympy.Integer(6)), ZZ.sqrt(49), ZZ.solve([[2, 0], [0, 4]], [[1], [1]]).entries()
-    (6, 7, [1/2, 1/4])
-    >>> ZZ.convert(Fraction(1, 2))
-    Traceback (most recent call last):
-    ...
-    ValueError: 1/2 is not an integer (domain ZZ)
-    """
-
-    name = "ZZ"
-    _matrix_type = flint.fmpz_mat
-
-    def convert(self, x):
-        c = as_fraction(x)
-        if c.denominator != 1:
-            raise ValueError(f"{c} is not an integer (domain ZZ)")
-        return flint.fmpz(c.numerator)
-
-
-class RationalField(FlintDomain):
-    """ℚ (``fmpq``).
-
-    Examples
-    --------
-    >>> QQ.convert(Fraction(1, 2)), QQ.sqrt(Fraction(4, 9)), QQ.solve([[2, 1], [1, 1]], [[1], [0]])
-    (1/2, 2/3, [ 1]
-    [-1])
-    >>> QQ.sqrt(2)
-    Traceback (most recent call last):
-    ...
-    ValueError: sqrt: 2 is not a square in QQ
-    """
-
-    name = "QQ"
-    _matrix_type = flint.fmpq_mat
-
-    def convert(self, x):
-        c = as_fraction(x)
-        return flint.fmpq(c.numerator, c.denominator)
-
-
-class PrimeField(FlintDomain):
-    """𝔽ₚ, the integers modulo a prime ``p`` (``nmod``); not ordered (no :meth:`size`).
-
-    Examples
-    --------
-    >>> F = GF(7)
-    >>> F, F.convert(Fraction(1, 2)), F.sqrt(2), F.solve([[2, 0], [0, 4]], [[1], [1]]).entries()
-    (GF(7), 4, 3, [4, 2])
-    """
-
-    _matrix_type = flint.nmod_mat
-
-    def __init__(self, p):
-        if not isinstance(p, numbers.Integral) or not 2 <= p < 2**63 or not flint.fmpz(p).is_prime():
-            raise ValueError(f"GF(p) needs a prime p < 2**63, not {p!r}")
-        self.modulus = int(p)
-        self.name = f"GF({self.modulus})"
-
-    def __eq__(self, other):
-        return isinstance(other, PrimeField) and other.modulus == self.modulus
-
-    def __hash__(self):
-        return hash(("GF", self.modulus))
-
-    def convert(self, x):
-        c = as_fraction(x)
-        if c.denominator % self.modulus == 0:
-            raise ZeroDivisionError(f"{c}: the denominator vanishes in GF({self.modulus})")
-        return flint.nmod(c.numerator, self.modulus) / c.denominator
-
-    def size(self, x):
-        raise ValueError(f"{self!r} is not ordered: its numbers have no size")
-
-    def _matrix(self, *args):
-        return flint.nmod_mat(*args, self.modulus)
-
-
-ZZ, QQ = IntegerRing(), RationalField()
-
-
-@functools.cache
-def GF(p):  # noqa: N802 (the domain's name, as SymPy's GF)
-    """The prime field 𝔽ₚ's context (one per p)."""
-    return PrimeField(p)
-
-
-def domain_context(kind, modulus=None):
-    """The context of a FLINT ring's coefficient domain: ``"ZZ"``, ``"QQ"`` or ``"GF"`` with its `modulus`.
-
-    Examples
-    --------
-    >>> domain_context("QQ"), domain_context("GF", 7)
-    (QQ, GF(7))
-    """
-    if kind == "GF":
-        return GF(modulus)
-    try:
-        return {"ZZ": ZZ, "QQ": QQ}[kind]
-    except KeyError:
-        raise ValueError(f"kind must be 'ZZ', 'QQ' or 'GF' (with a modulus), got {kind!r}") from None
 
 
 def _clusters(values, tol):
@@ -644,29 +435,69 @@ def context(kind):
 
 
 def context_of(values):
-    """The context of a collection of coefficients: the widest number system among them.
+    """The context of a collection of coefficients: the smallest number system holding them all.
 
     An expression with free symbols makes it :data:`SYMBOLIC`; else an mpmath number :data:`MPMATH`; else
     a float, complex or numpy value :data:`FLOAT`; ints, ``Fraction`` and SymPy numbers alone (or no values)
-    are :data:`EXACT`.
+    are :data:`EXACT`. FLINT numbers give their domain (``fmpz`` :data:`ZZ`, ``fmpq`` :data:`QQ`, ``nmod``
+    and ``fmpz_mod`` :func:`GF`), widened by the other values: to QQ by a non-integer rational, to the
+    context above when one is not rational (:data:`EXACT` for a radical, :data:`FLOAT` for a float); a
+    prime field holds rationals only (``ValueError`` beside a float or another field, as in SymPy).
 
     Examples
     --------
+    >>> import flint
     >>> import numpy as np
     >>> a = sympy.Symbol("a")
     >>> context_of([sympy.sqrt(2), 3]), context_of([np.ones(4)]), context_of([2 * a, 1.5]), context_of([])
     (EXACT, FLOAT, SYMBOLIC, EXACT)
+    >>> two = flint.fmpz(2)
+    >>> context_of([two, 3]), context_of([two, Fraction(1, 2)]), context_of([flint.nmod(3, 7), 1])
+    (ZZ, QQ, GF(7))
+    >>> context_of([flint.fmpq(1, 2), 0.5]), context_of([two, sympy.sqrt(2)])
+    (FLOAT, EXACT)
     """
-    found = EXACT
+    values = list(values)
+    found, domains = EXACT, set()
     for v in values:
         if isinstance(v, sympy.Basic):
             if v.free_symbols:
-                return SYMBOLIC
+                found = SYMBOLIC
         elif isinstance(v, _MPNUMBER):
-            found = MPMATH
+            found = found if found is SYMBOLIC else MPMATH
+        elif isinstance(v, _FLINT_NUMBERS):
+            domains.add(domain_of(v))
         elif found is EXACT and (isinstance(v, bool) or not isinstance(v, (int, Fraction))):
             found = FLOAT
-    return found
+    return _flint_context(domains, [v for v in values if domain_of(v) is None], found) if domains else found
+
+
+_FLINT_NUMBERS = (flint.fmpz, flint.fmpq, flint.nmod, flint.fmpz_mod)
+
+
+def _flint_context(domains, others, found):
+    """The smallest domain holding FLINT numbers of `domains` and the values `others` (of context `found`)."""
+    rationals = []
+    for v in others:
+        try:
+            rationals.append(as_fraction(v))
+        except TypeError:
+            rationals.append(None)
+    fields = {d for d in domains if isinstance(d, PrimeField)}
+    if fields:
+        if len(fields) > 1:
+            raise ValueError(
+                f"context_of: numbers of {' and '.join(sorted(map(repr, fields)))}: no common field"
+            )
+        stranger = next((v for v, r in zip(others, rationals, strict=True) if r is None), None)
+        if stranger is not None:
+            raise ValueError(
+                f"context_of: no number context holds both {next(iter(fields))!r} and {stranger!r}"
+            )
+        return fields.pop()
+    if None in rationals:
+        return found  # a float, radical, mpmath number or expression: its context holds ZZ and QQ too
+    return QQ if QQ in domains or any(r.denominator != 1 for r in rationals) else ZZ
 
 
 def matrix_context(m):

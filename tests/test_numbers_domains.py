@@ -22,6 +22,7 @@ from symnum.numbers import (
     Exact,
     Float,
     MPMath,
+    RationalFunctionField,
     domain_context,
     matrix_context,
 )
@@ -95,7 +96,10 @@ def test_polynomial_rings_convert_through_their_domain_context():
     for domain, ctx in (("ZZ", ZZ), ("QQ", QQ), ("GF(7)", GF(7))):
         R = PolyRing(["x"], domain)
         assert R.number_context == ctx and R.number(sympy.Integer(3)) == ctx.convert(3)
-    assert PolyRing(["x"], params=["u"]).number_context is None
+    K = PolyRing(["x"], params=["u"])
+    assert K.number_context == RationalFunctionField(K) and K.number(Fraction(1, 2)) == K.constant(
+        Fraction(1, 2)
+    )
     with pytest.raises(RingError, match="not an integer"):
         PolyRing(["x"], "ZZ").number(Fraction(1, 2))
     with pytest.raises(NotPolynomialError, match="not a rational number"):

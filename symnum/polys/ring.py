@@ -45,7 +45,7 @@ from numbers import Integral
 import flint
 import sympy
 
-from symnum.numbers import as_fraction, domain_context
+from symnum.numbers import RationalFunctionField, as_fraction, domain_context
 
 # the errors, the raw FLINT helpers and the SymPy conversions were defined here: importable from here still
 from .convert import _Converter, _format, _mono, _sympy_number  # noqa: F401
@@ -70,6 +70,7 @@ ORDERS = {
     "grevlex": "degrevlex",
 }
 _NMOD_LIMIT = 2**63
+_RATIONALS = (int, Fraction, sympy.Rational, flint.fmpz, flint.fmpq)
 
 
 def _parse_domain(domain):
@@ -152,7 +153,7 @@ class PolyRing:
                 raise ValueError("a ring with parameters supports only the lex order")
             self.kind = "QQ(u)"
             self.ctx = _context("ZZ", self.names + self.param_names, "lex", None)
-            self.number_context = None  # ℚ(u) has no number context (no FLINT matrices over it)
+            self.number_context = RationalFunctionField(self)  # its numbers: this ring's elements free of x
         else:
             self.ctx = _context(self.kind, self.names, self.order, self.modulus)
             self.number_context = domain_context(self.kind, self.modulus)
@@ -229,23 +230,21 @@ class PolyRing:
         raise UnknownVariableError(f"{g} is not a variable of {self!r}")
 
     def number(self, c):
-        """A coefficient of the domain as a FLINT number (ints, Fractions, SymPy and FLINT rationals), by the
-        domain's context (:attr:`number_context`); over ℚ(u) a ``Fraction``, whose denominator the caller
-        keeps apart."""
+        """A coefficient of the domain, by the domain's context (:attr:`number_context`): a FLINT number
+        from ints, Fractions, SymPy and FLINT rationals; over ℚ(u) an element free of the variables (from
+        those, SymPy rational functions of the parameters and elements free of the variables)."""
         try:
-            return self.number_context.convert(c) if self.number_context else as_fraction(c)
+            return self.number_context.convert(c)
+        except (RingError, NotPolynomialError, UnknownVariableError):
+            raise
         except TypeError as err:
             raise NotPolynomialError(str(err)) from None
-        except ValueError as err:  # a rational outside the domain (1/2 in ZZ)
+        except ValueError as err:  # a rational outside the domain (1/2 in ZZ), an x in ℚ(u)
             raise RingError(str(err)) from None
 
     def constant(self, c):
         c = self.number(c)
-        if isinstance(c, Fraction):
-            if c.denominator == 1:
-                return self._new(self.ctx.constant(c.numerator))
-            return self._new(self.ctx.constant(c.numerator), self.ctx.constant(c.denominator))
-        return self._new(self.ctx.constant(c))
+        return c if self.kind == "QQ(u)" else self._new(self.ctx.constant(c))
 
     def __call__(self, value):
         """An element from a number, a SymPy expression or Poly, another ring's element, or a term dict."""
@@ -269,8 +268,28 @@ class PolyRing:
             out[mon] = c
         if self.kind != "QQ(u)":
             return self._new(self.ctx.from_dict({m: self.number(c) for m, c in out.items()}))
+        if all(isinstance(c, _RATIONALS) for c in out.values()):
+            return self._from_rationals(out)  # the common case, in ints: the element the context would give
+        cs = {m: self.number(c) for m, c in out.items()}  # elements of ℚ(u)
+        den = self.ctx.constant(1)
+        for c in cs.values():
+            if c.den is not None:
+                den = den * c.den / den.gcd(c.den)  # the lcm of the denominators (exact divisions)
+        terms = {}
+        for m, c in cs.items():
+            num = c.raw * (den if c.den is None else den / c.den)
+            for e, k in num.terms():  # e: 0 on the variables (c is free of them), then the parameters'
+                terms[m + e[self.nvars :]] = k
+        return self._new(self.ctx.from_dict(terms), None if den.is_one() else den)
+
+    def _from_rationals(self, terms):
+        """Over ℚ(u): the element of rational coefficients `terms` ``{x-exponent: rational}``, over the lcm of
+        their denominators."""
+        try:
+            cs = {m: as_fraction(c) for m, c in terms.items()}
+        except TypeError as err:  # a bool
+            raise NotPolynomialError(str(err)) from None
         pad = (0,) * len(self.param_names)
-        cs = {m: self.number(c) for m, c in out.items()}
         den = math.lcm(*(c.denominator for c in cs.values())) if cs else 1
         raw = self.ctx.from_dict({m + pad: c.numerator * (den // c.denominator) for m, c in cs.items()})
         return self._new(raw, None if den == 1 else self.ctx.constant(den))
@@ -616,19 +635,18 @@ class PolyElement:
         return PolyElement(self.ring, self.raw.derivative(self.ring.index(var)), self.den)
 
     def subs(self, values):
-        """Substitute numbers for variables: ``{var: number}`` (a polynomial in the others)."""
+        """Substitute numbers of the domain for variables: ``{var: number}`` (over ℚ(u) rational functions
+        of the parameters too); a polynomial in the others."""
         R = self.ring
         raw, den = self.raw, _den(self)
         for k, v in values.items():
             i, v = R.index(k), R.number(v)
-            if not isinstance(v, Fraction):
+            if R.kind != "QQ(u)":
                 raw = raw.subs({R.names[i]: v})
-            elif v.denominator == 1:
-                raw = raw.subs({R.names[i]: int(v.numerator)})
-            elif R.kind == "ZZ":
-                raise RingError(f"{k} = {v}: not an integer (domain ZZ)")
+            elif v.den is None and v.raw.is_constant():
+                raw = raw.subs({R.names[i]: int(v.raw.leading_coefficient()) if len(v.raw) else 0})
             elif not raw.is_zero():  # ℚ(u): homogenise, x = a/b gives Σ c_j a^j b^(d−j) / b^d
-                a, b = R.ctx.constant(v.numerator), R.ctx.constant(v.denominator)
+                a, b = v.raw, _den(v)
                 parts = split_by_degree(raw, i)
                 d = max(parts)
                 raw = sum((c * a**j * b ** (d - j) for j, c in parts.items()), R.ctx.from_dict({}))
