@@ -27,6 +27,9 @@ def test_generic_scenes_follow_the_documented_ranges():
     # the bounds hold for every draw, and 3N uniform draws come within 1 % of both ends
     assert depth.min() >= 0.1 and depth.max() <= 10.0
     assert depth.min() < 0.2 and depth.max() > 9.9
+    # uniform depths, not another law on the same range (1/U has mean ln(100)/9.9 ≈ 0.47): mean 5.05,
+    # standard deviation 9.9/√12 ≈ 2.86, so the mean of 3N draws is within 0.15 of it by many standard errors
+    assert abs(depth.mean() - 5.05) < 0.15 and abs(depth.std() - 9.9 / np.sqrt(12)) < 0.15
     assert np.abs(image).max() <= 1.0 + 1e-9 and np.abs(image).max() > 0.99
     assert np.abs(t).max() <= 5.0 and t.min() < -4.9 and t.max() > 4.9
     assert abs(t.mean()) < 0.15  # uniform on [−5, 5]: mean 0, standard error 2.9/√(3N) ≈ 0.03
