@@ -30,7 +30,7 @@ so a rerun or a report finds the same sample; it is stored in mutants/sample.jso
 
     python .ci/mutation.py digital rotations      # groups; none: every group
     python .ci/mutation.py --sample 150 vision    # a seeded sample of 150 mutants per file
-    python .ci/mutation.py --rerun digital        # keep mutants/, rerun only the mutants not killed
+    python .ci/mutation.py --rerun digital        # keep mutants/, rerun the mutants not killed or timed out
     python .ci/mutation.py --rerun --sample 150 vision  # keep mutants/, sample them, run the sample
     python .ci/mutation.py --report digital       # only rewrite the report from mutants/
     python .ci/mutation.py --summary              # only mutation-report/summary.md, from the groups' reports
@@ -137,6 +137,8 @@ GROUPS = {
 # mutmut's exit codes (mutmut/stats.py): 1, 3 a test failed; 36, ±24, 152, 255 timeout (SIGXCPU); -9 the
 # hard CPU limit's SIGKILL, -11 a crash; 37 a type check (unused here).
 # 5 pytest collected no test; 2 interrupted, 34 skipped: run again by --rerun.
+# A timeout is counted as killed, but mutmut's limit is also a wall-clock one ((tests' time + 1 s) x 15): on a
+# loaded machine a mutant can time out that its tests would pass, so --rerun runs the timed-out ones again.
 KILLED = {1, 3, 37}
 TIMEOUT = {36, 24, -24, 152, 255, -9, -11}
 SURVIVED = {0, 35}
@@ -398,7 +400,7 @@ def run_group(group, children, rerun=False, sample=None):
         else:  # the tests may have changed since: a new test map, so that new tests reach the mutants
             Path("mutants/mutmut-stats.json").unlink(missing_ok=True)
         by_file = results(GROUPS[group])
-        names = [k for codes in by_file.values() for k, c in codes.items() if c in NOT_KILLED]
+        names = [k for codes in by_file.values() for k, c in codes.items() if c in NOT_KILLED | TIMEOUT]
         if not names:
             return write_report(group, 0.0, children, add_to_previous=True)
     else:
