@@ -262,7 +262,7 @@ class RationalFunctionField(FlintDomain):
     >>> K = PolyRing(["x"], params=[u, v]).number_context
     >>> K, K.convert(sympy.Rational(1, 2)), K.convert((u**2 - v**2) / (u + v)), K.tol
     (QQ(u, v), 1/2, u - v, 0)
-    >>> K.sqrt((u**2 + 2 * u * v + v**2) / (4 * v**2)).to_sympy(), K.is_zero(u / v - u**2 / (u * v))
+    >>> K.sqrt((u**2 + 2 * u * v + v**2) / (4 * v**2)), K.is_zero(u / v - u**2 / (u * v))
     ((u + v)/(2*v), True)
     >>> [[w.to_sympy() for w in row] for row in K.solve([[u, 1], [1, v]], [[1], [0]])]
     [[v/(u*v - 1)], [-1/(u*v - 1)]]

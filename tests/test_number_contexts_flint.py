@@ -236,3 +236,14 @@ def test_the_ring_converts_its_coefficients_through_the_context():
         R.number(R.gens[0])
     with pytest.raises(NotPolynomialError):
         R.number(0.5)
+
+
+def test_a_one_term_denominator_with_a_product_is_printed_in_parentheses():
+    R = PolyRing([X], params=[U, V])
+    assert (
+        str(R.from_sympy((U + V) / (2 * V))) == "(u + v)/(2*v)"
+        and str(R.from_sympy(X / (U * V))) == "x/(u*v)"
+    )
+    assert str(R.from_sympy(X / V**2)) == "x/v**2" and str(R.from_sympy(X / 2)) == "x/2"
+    K = FracField([U, V])
+    assert str(K.from_sympy(U / (2 * V))) == "u/(2*v)" and str(K.from_sympy(U / V**3)) == "u/v**3"

@@ -166,7 +166,8 @@ class FracElement:
             return num
         if len(self.num) > 1:
             num = f"({num})"
-        return f"{num}/({den})" if len(self.den) > 1 else f"{num}/{den}"
+        product = len(self.den) > 1 or "*" in den.replace("**", "")  # a/(2*b), not a/2*b = a·b/2
+        return f"{num}/({den})" if product else f"{num}/{den}"
 
     __repr__ = __str__
 

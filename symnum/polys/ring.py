@@ -412,7 +412,8 @@ class PolyElement:
         den = _format(self.den, names)
         if len(self.raw) > 1:
             num = f"({num})"
-        return f"{num}/({den})" if len(self.den) > 1 else f"{num}/{den}"
+        product = len(self.den) > 1 or "*" in den.replace("**", "")  # x/(2*v), not x/2*v = x·v/2
+        return f"{num}/({den})" if product else f"{num}/{den}"
 
     def __repr__(self):
         return str(self)
