@@ -34,6 +34,7 @@ so a rerun or a report finds the same sample; it is stored in mutants/sample.jso
     python .ci/mutation.py --rerun --sample 150 vision  # keep mutants/, sample them, run the sample
     python .ci/mutation.py --report digital       # only rewrite the report from mutants/
     python .ci/mutation.py --summary              # only mutation-report/summary.md, from the groups' reports
+    python .ci/mutation.py --files vision         # only list the files the groups mutate
 """
 
 import json
@@ -420,7 +421,7 @@ def run_group(group, children, rerun=False, sample=None):
 
 
 def main(argv):
-    children, mode, sample, names = 1, "run", None, []
+    children, mode, sample, names, files = 1, "run", None, [], False
     while argv:  # options and groups in any order
         flag, argv = argv[0], argv[1:]
         if not flag.startswith("--"):
@@ -432,14 +433,20 @@ def main(argv):
             children, sample = (value, sample) if flag == "--children" else (children, value)
         elif flag in ("--rerun", "--report", "--summary"):
             mode = flag[2:]
+        elif flag == "--files":  # for .ci/run-mutation: the files the groups mutate, whatever the mode
+            files = True
         else:
             raise SystemExit(
-                f"unknown option {flag}; known: --children N, --sample N, --rerun, --report, --summary"
+                f"unknown option {flag}; known: --children N, --sample N, --rerun, --report, --summary,"
+                " --files"
             )
     groups = [] if mode == "summary" else names or list(GROUPS)
     unknown = sorted(set(groups) - set(GROUPS))
     if unknown:
         raise SystemExit(f"unknown group(s) {unknown}; known: {', '.join(GROUPS)}")
+    if files:
+        print("\n".join(str(p) for g in groups for p in mutated_files(GROUPS[g])))
+        return
     for g in groups:
         if mode == "report":
             write_report(g, None, children)
