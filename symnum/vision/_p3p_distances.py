@@ -80,6 +80,8 @@ def _polish(l1, l2, l3, a2, b2, c2, p, q, r, steps=3):
 def residuals(x, a, b, c, alpha, beta, gamma):
     """Relative residuals max_i |f_i(x)| / (side²) of system (2.1) (Bondyfalat 2000, (2.1)).
 
+    NaN for an instance with a negative side: it is ill-posed, as in :func:`distances`.
+
     Examples
     --------
     >>> angles = np.radians([30, 30, 45])
@@ -88,15 +90,23 @@ def residuals(x, a, b, c, alpha, beta, gamma):
     True
     """
     a2, b2, c2, p, q, r = (v[..., None] for v in _params(a, b, c, alpha, beta, gamma))
+    # a negative side is ill-posed (as in distances): no residual, NaN as for a masked slot
+    a2, b2, c2 = (np.where(v < 0, np.nan, v) for v in (a2, b2, c2))
     x = np.asarray(x)
     f1, f2, f3 = _equations(x[..., 0], x[..., 1], x[..., 2], a2, b2, c2, p, q, r)
     return np.maximum(np.maximum(np.abs(f1) / c2, np.abs(f2) / b2), np.abs(f3) / a2)
 
 
 def _params(a, b, c, alpha, beta, gamma):
+    """(a², b², c², p, q, r) of (2.1), broadcast; a negative side keeps its sign on its square.
+
+    A side is a length: (2.1) reads only its square, so −150 would be solved as 150, though
+    :func:`distances` calls a non-positive side ill-posed. The signed square (the same bits as a·a for a
+    side ≥ 0) fails ``a2 > 0`` in :func:`_solve_flat`; the régionnement rejects it explicitly."""
     values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (a, b, c, alpha, beta, gamma)))
     a, b, c, alpha, beta, gamma = values
-    return a * a, b * b, c * c, np.cos(gamma), np.cos(beta), np.cos(alpha)
+    a2, b2, c2 = (np.copysign(s * s, s) for s in (a, b, c))
+    return a2, b2, c2, np.cos(gamma), np.cos(beta), np.cos(alpha)
 
 
 def _solve_flat(a2, b2, c2, p, q, r, method, tol, sort=True):
@@ -206,6 +216,12 @@ def distances(a, b, c, alpha, beta, gamma, *, method="fast", tol=1e-10):
     >>> out = distances(150, 140, 170, *np.radians([30, 30, 45]))
     >>> bool(out.residual[0].max() < 1e-12), out.reason.tolist()[2:]
     (True, ['no further real positive solution', 'no further real positive solution'])
+
+    A side is a length: a negative one is ill-posed, not solved as its absolute value.
+
+    >>> out = distances(-150, 140, 170, *np.radians([30, 30, 45]))
+    >>> bool(out.mask.any()), str(out.reason[0])
+    (False, 'ill-posed: parallel rays or a side of length 0')
     """
     a2, b2, c2, p, q, r = _params(a, b, c, alpha, beta, gamma)
     shape = a2.shape

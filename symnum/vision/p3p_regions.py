@@ -103,6 +103,16 @@ def jacobian_det_formula():
     return sp.expand(det), sp.expand(formula)
 
 
+def _regionnement_params(a, b, c, alpha, beta, gamma):
+    """:func:`._p3p_distances._params`, broadcast; a side of length 0 is a boundary of the map and is
+    taken, a negative side is not a length: ValueError naming it (its square alone would hide the sign)."""
+    for name, value in zip("abc", (a, b, c), strict=True):
+        side = np.asarray(value, dtype=float)
+        if (side < 0).any():
+            raise ValueError(f"side {name} must be a length ≥ 0, got {side[side < 0].flat[0]}")
+    return _params(a, b, c, alpha, beta, gamma)
+
+
 def h_function(a, b, c, alpha, beta, gamma):
     """h = Π over the 4 root representatives of det J (the sign-changing form of det M_{det J}).
 
@@ -110,10 +120,20 @@ def h_function(a, b, c, alpha, beta, gamma):
     sign — a perfect square that never changes sign — so the boundary is traced with h. The
     representatives are the Macaulay eigen-solutions (x_1 = principal √(x_1²)).
 
+    Parameters
+    ----------
+    a, b, c, alpha, beta, gamma : array_like
+        The sides and the viewing angles (radians) of (2.1), broadcast together (a batch over any of them).
+
     Returns
     -------
     h : ndarray (real part), full : ndarray
         h, and Π_8 det J over the 8 roots (±ζ), which is ≥ 0.
+
+    Raises
+    ------
+    ValueError
+        A negative side (a side of length 0 is a boundary of the map and is taken).
 
     Examples
     --------
@@ -121,11 +141,12 @@ def h_function(a, b, c, alpha, beta, gamma):
     >>> bool(h < 0), bool(full > 0)
     (True, True)
     """
-    a2, b2, c2, p, q, r = (v.reshape(-1) for v in _params(a, b, c, alpha, beta, gamma))
+    params = _regionnement_params(a, b, c, alpha, beta, gamma)
+    shape = params[0].shape  # all six broadcast: a batch over b, c or gamma alone is a batch too
+    a2, b2, c2, p, q, r = (v.reshape(-1) for v in params)
     lam, _ = _macaulay(a2, b2, c2, p, q, r)
     par = [v[:, None] for v in (a2, b2, c2, p, q, r)]
     lam = np.stack(_polish(lam[..., 0], lam[..., 1], lam[..., 2], *par)[:3], axis=-1)
-    shape = np.broadcast(np.asarray(a), np.asarray(alpha), np.asarray(beta)).shape
     al, be, ga = (np.broadcast_to(v, shape).reshape(-1)[:, None] for v in (alpha, beta, gamma))
     dj = jacobian_det(lam, al, be, ga)
     h = np.prod(dj, axis=-1)
@@ -190,6 +211,11 @@ def complex_roots(a, b, c, alpha, beta, gamma):
     ndarray, complex, shape ``batch + (8, 3)``: the 4 representatives (x_1 = principal √(x_1²)), then
     their negatives.
 
+    Raises
+    ------
+    ValueError
+        A negative side (a side of length 0 is a boundary of the map and is taken).
+
     Examples
     --------
     >>> roots = complex_roots(150, 140, 170, *np.radians([30, 30, 45]))
@@ -197,7 +223,7 @@ def complex_roots(a, b, c, alpha, beta, gamma):
     >>> np.round(np.abs(z.imag), 4).tolist()
     [92.8856, 53.8465, 11.4718]
     """
-    a2, b2, c2, p, q, r = _params(a, b, c, alpha, beta, gamma)
+    a2, b2, c2, p, q, r = _regionnement_params(a, b, c, alpha, beta, gamma)
     shape = a2.shape
     flat = [v.reshape(-1) for v in (a2, b2, c2, p, q, r)]
     lam, _ = _macaulay(*flat)

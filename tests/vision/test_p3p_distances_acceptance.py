@@ -98,12 +98,20 @@ def test_the_regionnement_takes_a_side_of_length_zero_without_a_warning(sides):
     assert np.abs(f).max() < 1e-9 * max(a2, b2, c2)  # they are roots of (2.1)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug reported to the lead: a negative side is squared in _params and solved as |side|; the "
-    "docstring of distances calls a non-positive side ill-posed (fix: ok requires a, b, c > 0, or the "
-    "docstring says 'a side of length 0' as REASONS does)",
-)
-def test_a_negative_side_is_ill_posed():
-    out = dist.distances(-SIDES[0], SIDES[1], SIDES[2], *ANGLES)
+@pytest.mark.parametrize("side", range(3))
+def test_a_negative_side_is_ill_posed(side):
+    """distances' docstring: a non-positive side is ill-posed (it was solved as |side|: (2.1) reads a²)."""
+    sides = list(SIDES)
+    sides[side] = -sides[side]
+    out = dist.distances(*sides, *ANGLES)
     assert not out.mask.any() and out.reason.tolist() == [REASONS[3]] * 4
+    assert np.isnan(dist.residuals(dist.distances(*SIDES, *ANGLES)[0], *sides, *ANGLES)).all()
+
+
+@pytest.mark.parametrize("side", range(3))
+def test_the_regionnement_refuses_a_negative_side(side):
+    sides = list(SIDES)
+    sides[side] = -sides[side]
+    for function in (p3p_regions.complex_roots, p3p_regions.h_function):
+        with pytest.raises(ValueError, match=f"side {'abc'[side]} must be a length"):
+            function(*sides, *ANGLES)

@@ -79,14 +79,14 @@ def test_h_function_batch_over_beta_alone():
         np.testing.assert_allclose([h[k], full[k]], [hk, fk], rtol=1e-12)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: h_function's output shape is broadcast from (a, alpha, beta) only, so a batch over gamma, "
-    "b or c raises (fix: broadcast all six parameters, as complex_roots does through _params)",
-)
-@pytest.mark.parametrize("axis", ["gamma", "b"])
+@pytest.mark.parametrize("axis", ["gamma", "b", "c"])
 def test_h_function_batch_over_gamma_or_b(axis):
-    values = np.radians([45.0, 46.0]) if axis == "gamma" else np.array([140.0, 141.0])
+    """h_function's batch shape is the broadcast of all six parameters (it was (a, alpha, beta) only)."""
+    values = {
+        "gamma": np.radians([45.0, 46.0]),
+        "b": np.array([140.0, 141.0]),
+        "c": np.array([170.0, 171.0]),
+    }[axis]
     args = {"a": 150, "b": 140, "c": 170, "alpha": np.radians(40), "beta": np.radians(39), "gamma": GAMMA}
     h, _ = h_function(**{**args, axis: values})
     assert h.shape == (2,)
