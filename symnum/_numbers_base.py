@@ -25,8 +25,9 @@ class NumberContext:
     is_zero(x, scale=1, anywhere=False)
         Zero test: ``|x| <= tol · scale`` (a zero `scale` counts as 1) for numbers, everywhere on an array
         (somewhere with ``anywhere=True``); exactly for exact contexts.
-    negative(x), size(x)
-        Sign, and a value to order real numbers by.
+    negative(x), sign(x), size(x)
+        Sign (``sign``: −1, 0 or 1, decided exactly by exact contexts, elementwise on float arrays), and a
+        value to order real numbers by.
     sqrt(x), cos(x), sin(x), acos(x), atan2(y, x), pi
         The elementary functions (elementwise on float arrays).
     tidy(x)
@@ -46,6 +47,11 @@ class NumberContext:
     def negative(self, x):
         """True when the real number `x` is negative."""
         return self.size(x) < 0
+
+    def sign(self, x):
+        """−1, 0 or 1: the sign of the real number `x` (float contexts: ``numpy.sign``, elementwise)."""
+        size = self.size(x)
+        return int(size > 0) - int(size < 0)
 
     def tidy(self, x):
         """`x` in its simplest form (exact contexts simplify; numeric ones return `x`)."""

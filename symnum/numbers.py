@@ -151,6 +151,29 @@ class Exact(NumberContext):
         """A float close to the real number `x` (30 digits, then rounded), to order values."""
         return float(sympy.N(x, 30))
 
+    def sign(self, x):
+        """The sign of the real number `x`, decided exactly by SymPy's assumptions (not by its digits);
+        ``ValueError`` naming `x` when they cannot decide it.
+
+        Examples
+        --------
+        >>> x = sympy.Symbol("x", positive=True)
+        >>> EXACT.sign(-x**2 - 1), EXACT.sign(sympy.sqrt(2) - sympy.Rational(141, 100)), EXACT.sign(0)
+        (-1, 1, 0)
+        >>> EXACT.sign(sympy.Symbol("y"))
+        Traceback (most recent call last):
+        ...
+        ValueError: cannot decide the sign of y; give the symbols real/positive assumptions
+        """
+        x = as_sympy(x)
+        if x.is_zero:
+            return 0
+        if x.is_negative:
+            return -1
+        if x.is_positive:
+            return 1
+        raise ValueError(f"cannot decide the sign of {x}; give the symbols real/positive assumptions")
+
     def tidy(self, x):
         return sympy.radsimp(sympy.simplify(x)) if isinstance(x, sympy.Basic) else x
 
@@ -264,6 +287,9 @@ class Float(NumberContext):
 
     def size(self, x):
         return x
+
+    def sign(self, x):
+        return np.sign(x)
 
     def zeros(self, rows, cols):
         return np.zeros((rows, cols))

@@ -8,8 +8,6 @@ towards ``e_j``. Every function works for exact, symbolic and batched float coef
 import numpy as np
 import sympy
 
-from symnum._sympy import as_sympy
-
 from .multivector import (
     Multivector,
     _is_zero,
@@ -42,16 +40,11 @@ def _square_scalar(b, what):
 
 
 def _sign(s, what):
-    if isinstance(s, (np.ndarray, float)):
-        return np.sign(s)
-    s = as_sympy(s)
-    if s.is_zero:
-        return 0
-    if s.is_negative:
-        return -1
-    if s.is_positive:
-        return 1
-    raise ValueError(f"{what}: cannot decide the sign of {s}; give the symbols real/positive assumptions")
+    """The sign of the scalar `s` from its number context (exact contexts decide it, or say they cannot)."""
+    try:
+        return value_context(s).sign(s)
+    except ValueError as exc:
+        raise ValueError(f"{what}: {exc}") from None
 
 
 def exp(bivector):
