@@ -77,12 +77,12 @@ def trial(rng, sigma, args):
     Sinv = np.linalg.inv(S)
     fb = [bougnoux(Sinv.T @ F @ Sinv, p, p) for F in Fs]
     base = abs(np.nanmedian(fb) / au - 1) if np.isfinite(fb).any() else np.inf
-    return ours, base, bool(cam.valid), floor, floor_free, macaulay
+    return ours, base, bool(cam.mask), floor, floor_free, macaulay
 
 
 def _err(cam, au):
     """Relative focal error; a K that is not a camera counts as infinite."""
-    return float(abs(cam.alpha_u / au - 1)) if cam.valid else np.inf
+    return float(abs(cam.alpha_u / au - 1)) if cam.mask else np.inf
 
 
 def main(argv=None):

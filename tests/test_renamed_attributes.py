@@ -17,7 +17,7 @@ from symnum import polys
 from symnum._compat import deprecated_attribute, renamed_keywords
 from symnum.rotations import rotations_from_angles
 from symnum.rotations.baselines import InvariantSplit, invariant_split_rotation
-from symnum.vision import parallelepiped
+from symnum.vision import camera, parallelepiped
 from symnum.vision.box_vanishing import VanishingIntrinsics, intrinsics_from_vanishing
 
 X, Y = sp.symbols("x y")
@@ -89,6 +89,19 @@ def test_vanishing_intrinsics_valid_is_a_deprecated_alias_of_mask():
     assert mask is out.mask and reason[1] == "vanishing point at infinity"
     old = _old(out, "valid", r"^VanishingIntrinsics\.valid is deprecated: use VanishingIntrinsics\.mask$")
     assert old is out.mask
+
+
+def test_intrinsics_valid_is_a_deprecated_alias_of_mask():
+    # a camera, and Table 2.3's "*": K = A Aᵀ of a camera, and a K that is not positive definite
+    A = camera.intrinsic_matrix(800.0, 900.0, 1.5, 256.0, 250.0)
+    cam = camera.intrinsics_from_K(np.stack([A @ A.T, A @ np.eye(3)]))
+    assert cam.mask.tolist() == [True, False] and cam.reason.tolist() == ["", "not positive definite"]
+    assert "mask" in _field_names(camera.Intrinsics) and "valid" not in _field_names(camera.Intrinsics)
+    assert _old(cam, "valid", r"^Intrinsics\.valid is deprecated: use Intrinsics\.mask$") is cam.mask
+    fields = {f: getattr(cam, f) for f in _field_names(camera.Intrinsics) if f != "mask"}
+    with pytest.warns(DeprecationWarning, match=r"Intrinsics\(valid=\.\.\.\) is deprecated: use mask="):
+        rebuilt = camera.Intrinsics(**fields, valid=cam.mask)
+    assert rebuilt.mask is cam.mask
 
 
 def test_deprecated_attribute_on_a_dataclass_and_a_named_tuple():

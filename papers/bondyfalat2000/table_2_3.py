@@ -25,7 +25,7 @@ def noise_free_system():
 
 def _row(label, method, K, sumsq):
     cam = camera.intrinsics_from_K(K)
-    values = ["*" if not cam.valid else f"{float(v):.4g}" for v in cam.as_tuple()]
+    values = ["*" if not cam.mask else f"{float(v):.4g}" for v in cam.as_tuple()]
     return [label, method, f"{sumsq:.3g}", *values]
 
 

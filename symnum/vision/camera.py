@@ -9,6 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from symnum._compat import deprecated_attribute, renamed_keywords
+
 __all__ = [
     "THESIS_K",
     "THESIS_INTRINSICS",
@@ -29,16 +31,18 @@ __all__ = [
 THESIS_K = (1.879433704406167e6, 3.974966933796428e6, 51059.70192167550, 261.3578754202898, 201.1541099294620)
 
 
+@renamed_keywords(valid="mask")
 @dataclass(frozen=True)
 class Intrinsics:
-    """Intrinsic parameters decoded from K, batched; `valid` is False where K is not a camera.
+    """Intrinsic parameters decoded from K, batched; `mask` is False where K is not a camera.
 
     Attributes
     ----------
     alpha_u, alpha_v, theta, u0, v0 : ndarray
         NaN where not valid.
-    valid : ndarray of bool
-        Also :attr:`mask` (the name every batched symnum result uses).
+    mask : ndarray of bool
+        True where K is a camera (the validity word of every batched symnum result). ``valid`` is its
+        deprecated alias (attribute and keyword).
     reason : ndarray of str
         "" when valid, else why not ("not positive definite" — the "*" of Table 2.3 —, "not finite").
     residual : ndarray or None
@@ -47,7 +51,7 @@ class Intrinsics:
     Examples
     --------
     >>> cam = intrinsics_from_K(intrinsic_matrix(800.0, 900.0, np.pi / 2, 256.0, 250.0) @ np.eye(3))
-    >>> bool(cam.valid), cam.reason.item()
+    >>> bool(cam.mask), cam.reason.item()
     (False, 'not positive definite')
     """
 
@@ -56,14 +60,11 @@ class Intrinsics:
     theta: np.ndarray
     u0: np.ndarray
     v0: np.ndarray
-    valid: np.ndarray
+    mask: np.ndarray
     reason: np.ndarray
     residual: np.ndarray = None
 
-    @property
-    def mask(self):
-        """True where K is a camera (:attr:`valid`)."""
-        return self.valid
+    valid = deprecated_attribute("mask")
 
     def as_tuple(self):
         return self.alpha_u, self.alpha_v, self.theta, self.u0, self.v0

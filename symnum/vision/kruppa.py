@@ -299,7 +299,7 @@ def solve_local(system, start, method="lm"):
     >>> P, _, _ = camera.synthetic_views(3)
     >>> Fs = [epipolar.fundamental_from_projections(P[i], P[j]) for i, j in ((0, 1), (0, 2), (1, 2))]
     >>> K, sumsq = solve_local(three_view_system(*Fs), [0, 0, 0, 0, 0], method="bfgs")
-    >>> bool(camera.intrinsics_from_K(K).valid)  # Table 2.3, first row: no camera from (0, …, 0)
+    >>> bool(camera.intrinsics_from_K(K).mask)  # Table 2.3, first row: no camera from (0, …, 0)
     False
     """
     from scipy.optimize import least_squares, minimize

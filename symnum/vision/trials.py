@@ -121,11 +121,11 @@ def kruppa_trial(rng, noise, model="pixel", method="macaulay", refine=False, f_m
         "u0": float(cam.u0),
         "v0": float(cam.v0),
         "r": r,
-        "valid": bool(cam.valid),
+        "valid": bool(cam.mask),
         "reason": str(cam.reason),
         # a complex / non-positive-definite K is no camera: its error counts as infinite
-        "err_alpha_u": float(abs(cam.alpha_u / truth[0] - 1)) if cam.valid else np.inf,
-        "err_alpha_v": float(abs(cam.alpha_v / truth[1] - 1)) if cam.valid else np.inf,
+        "err_alpha_u": float(abs(cam.alpha_u / truth[0] - 1)) if cam.mask else np.inf,
+        "err_alpha_v": float(abs(cam.alpha_v / truth[1] - 1)) if cam.mask else np.inf,
     }
 
 
@@ -153,10 +153,10 @@ def self_calibration_trial(rng, sigma, setup="standard", f_method="Svd"):
     au = camera.THESIS_INTRINSICS[0]
 
     def err(c):
-        return float(abs(c.alpha_u / au - 1)) if c.valid else np.inf
+        return float(abs(c.alpha_u / au - 1)) if c.mask else np.inf
 
     return {
-        "valid": bool(cam.valid),
+        "valid": bool(cam.mask),
         "err_calibrate": err(cam),
         "err_null_vector": err(camera.intrinsics_from_K(sol.K)),
         "err_floor": err(camera.intrinsics_from_K(kruppa.refine(*Fs, [camera.THESIS_K])[0])),

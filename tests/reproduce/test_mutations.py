@@ -65,7 +65,7 @@ def test_cos_theta_sign_in_the_intrinsics(monkeypatch, tmp_path):
     def flipped(K):  # cos θ = +c / √(ab): θ becomes π − θ, the α's do not change
         cam = original(K)
         return camera.Intrinsics(
-            cam.alpha_u, cam.alpha_v, np.pi - cam.theta, cam.u0, cam.v0, cam.valid, cam.reason
+            cam.alpha_u, cam.alpha_v, np.pi - cam.theta, cam.u0, cam.v0, cam.mask, cam.reason
         )
 
     mutate(monkeypatch, "symnum.vision.camera", "intrinsics_from_K", flipped)
@@ -87,7 +87,7 @@ def test_kruppa_and_cos_theta_mutations_fail_table_2_4(monkeypatch, tmp_path):
     def flipped(K):
         cam = original(K)
         return camera.Intrinsics(
-            cam.alpha_u, cam.alpha_v, np.pi - cam.theta, cam.u0, cam.v0, cam.valid, cam.reason
+            cam.alpha_u, cam.alpha_v, np.pi - cam.theta, cam.u0, cam.v0, cam.mask, cam.reason
         )
 
     mutate(monkeypatch, "symnum.vision.camera", "intrinsics_from_K", flipped)

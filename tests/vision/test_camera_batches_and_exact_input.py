@@ -38,7 +38,7 @@ def test_K_from_vector_batched_equals_one_at_a_time():
 def test_intrinsics_from_K_batched_recovers_each_camera():
     K, params = _batch_of_K()
     cam = camera.intrinsics_from_K(K)
-    assert cam.valid.all() and cam.valid.shape == (4,)
+    assert cam.mask.all() and cam.mask.shape == (4,)
     assert np.allclose(cam.as_tuple(), params, rtol=1e-9)
     assert np.all(cam.residual < 1e-12)
     for i in range(4):
@@ -51,7 +51,7 @@ def test_exact_K_decodes_as_its_float_value():
     floats = camera.K_from_vector(camera.THESIS_K)
     exact = np.array([[Fraction(v) for v in row] for row in floats], dtype=object)
     a, b = camera.intrinsics_from_K(exact), camera.intrinsics_from_K(floats)
-    assert bool(a.valid) and np.allclose(a.as_tuple(), b.as_tuple(), rtol=1e-12)
+    assert bool(a.mask) and np.allclose(a.as_tuple(), b.as_tuple(), rtol=1e-12)
     integer = np.array([[4, 1, 1], [1, 9, 2], [1, 2, 1]])  # positive definite, K33 = 1
     assert np.allclose(
         camera.intrinsics_from_K(integer).as_tuple(), camera.intrinsics_from_K(integer / 1.0).as_tuple()
@@ -96,11 +96,11 @@ def test_normalised_cameras_of_focal_below_one_decode():
     params = (0.7, 0.9, 1.4, 0.1, -0.2)
     A = camera.intrinsic_matrix(*params)
     cam = camera.intrinsics_from_K(A @ A.T)
-    assert bool(cam.valid) and cam.reason.item() == ""
+    assert bool(cam.mask) and cam.reason.item() == ""
     assert np.allclose(cam.as_tuple(), params, rtol=1e-12)
     # K22 − v0² = 0.25 − 0.25 = 0 (b = 0): not a camera, at the same small scale
     flat = camera.intrinsics_from_K(np.array([[0.5, 0.0, 0.1], [0.0, 0.25, 0.5], [0.1, 0.5, 1.0]]))
-    assert not bool(flat.valid) and flat.reason.item() == "not positive definite"
+    assert not bool(flat.mask) and flat.reason.item() == "not positive definite"
 
 
 def test_residuals_are_per_camera_and_nan_where_not_a_camera():
@@ -109,7 +109,7 @@ def test_residuals_are_per_camera_and_nan_where_not_a_camera():
     K = (K + np.swapaxes(K, -1, -2)) / 2
     K[2] = np.diag([-1.0, 1.0, 1.0])  # not positive definite
     cam = camera.intrinsics_from_K(K)
-    assert cam.valid.tolist() == [True, True, False, True]
+    assert cam.mask.tolist() == [True, True, False, True]
     assert cam.reason.tolist() == ["", "", "not positive definite", ""]
     assert np.isnan(cam.residual[2]) and np.all(np.isfinite(cam.residual[[0, 1, 3]]))
     for i in (0, 1, 3):

@@ -27,7 +27,7 @@ def test_intrinsics_round_trip():
     )
     A = camera.intrinsic_matrix(*params.T)
     cam = camera.intrinsics_from_K(A @ np.swapaxes(A, -1, -2))
-    assert cam.valid.all()
+    assert cam.mask.all()
     assert np.allclose(np.stack(cam.as_tuple(), -1), params, rtol=1e-10)
 
 
@@ -42,7 +42,7 @@ def test_thesis_camera_decoded():
 def test_complex_or_indefinite_K_is_reported_not_returned():
     bad = [[0, 0, 0, 0, 0], [100.0, 4e6, 5e4, 260, 200], [2e6, 4e6, 3e6, 260, 200]]
     cam = camera.intrinsics_from_K(np.array(bad))
-    assert not cam.valid.any() and np.isnan(cam.alpha_u).all()
+    assert not cam.mask.any() and np.isnan(cam.alpha_u).all()
     assert set(cam.reason) == {"not positive definite"}
     assert camera.intrinsics_from_K(np.full((3, 3), np.nan)).reason == "not finite"
 

@@ -101,12 +101,12 @@ def test_pair_quadrics_kept_coefficients():
 def test_calibrate_noise_free_and_reports_invalid():
     Fs, _, _ = _setup()
     cam, sol = kruppa.calibrate(*Fs)
-    assert cam.valid and abs(cam.alpha_u / camera.THESIS_INTRINSICS[0] - 1) < 1e-6
+    assert cam.mask and abs(cam.alpha_u / camera.THESIS_INTRINSICS[0] - 1) < 1e-6
     # wildly wrong F's: the answer, if not a camera, is flagged instead of returned
     rng = np.random.default_rng(0)
     junk = [epipolar.normalize_f(rng.standard_normal((3, 3))) for _ in range(3)]
     cam, _ = kruppa.calibrate(*junk, refine=False)
-    assert bool(cam.valid) or (np.isnan(cam.alpha_u) and cam.reason != "")
+    assert bool(cam.mask) or (np.isnan(cam.alpha_u) and cam.reason != "")
 
 
 def _noisy_fs(P, X, sigma, rng):
@@ -116,7 +116,7 @@ def _noisy_fs(P, X, sigma, rng):
 
 def _focal_error(K):
     cam = camera.intrinsics_from_K(K)
-    return abs(cam.alpha_u / camera.THESIS_INTRINSICS[0] - 1) if cam.valid else np.inf
+    return abs(cam.alpha_u / camera.THESIS_INTRINSICS[0] - 1) if cam.mask else np.inf
 
 
 def test_scale_free_residuals_vanish_at_truth_and_jacobian():

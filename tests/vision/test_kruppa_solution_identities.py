@@ -103,7 +103,7 @@ def test_calibrate_refines_from_the_macaulay_root_and_its_neighbours():
     cam, sol = kruppa.calibrate(*Fs)
     K, _ = kruppa.refine(*Fs, kruppa.starts(sol.K))
     expected = camera.intrinsics_from_K(K)
-    assert bool(cam.valid) == bool(expected.valid)
+    assert bool(cam.mask) == bool(expected.mask)
     assert np.allclose(cam.as_tuple(), expected.as_tuple(), rtol=1e-9, equal_nan=True)
 
 
@@ -111,11 +111,11 @@ def test_a_non_positive_definite_root_is_moved_onto_the_cone():
     """starts() from a K with K22 < K23² (not a camera): the moved root keeps u0, v0 and has
     b² = K22 − v0² clipped at 1e-6 K22 (> 0), so every start after the root is a camera."""
     K = np.array([1.0e6, 4.0e4, 0.0, 250.0, 250.0])
-    assert not bool(camera.intrinsics_from_K(K).valid)
+    assert not bool(camera.intrinsics_from_K(K).mask)
     root, *moved = kruppa.starts(K)  # the root itself, then it moved with α_u, α_v scaled and zero skew
     assert np.array_equal(root, K)
     for start in moved:
-        assert bool(camera.intrinsics_from_K(start).valid)
+        assert bool(camera.intrinsics_from_K(start).mask)
     b2 = {round(float(k[1] - k[4] ** 2), 9) for k in moved}
     assert b2 == {round(f * f * 1e-6 * 4.0e4, 9) for f in kruppa.START_FACTORS}
     assert all(k[3] == 250.0 and k[4] == 250.0 for k in moved)
