@@ -97,11 +97,12 @@ __all__ = [
 def random_instances(n, rng=None, *, kind="generic"):
     """Random well-posed P3P instances: a random camera, three points in front of it at random depths.
 
-    Following Lambda Twist's protocol: image points uniform in [−1, 1]² on the normalised image plane,
-    depths uniform in [0.1, 10], a uniform random rotation and a translation uniform in [−5, 5]³.
-    ``kind="coplanar"`` puts the three world points exactly in the plane Z = 0 (all three bearings are
-    then rescaled to keep a realisable configuration); ``kind="right-angle"`` makes the angle at X_1 a
-    right angle in the world triangle.
+    ``kind="generic"`` follows Lambda Twist's protocol: image points uniform in [−1, 1]² on the normalised
+    image plane, depths uniform in [0.1, 10], a uniform random rotation and a translation uniform in
+    [−5, 5]³. The two special kinds draw the world points instead, uniform in the cube [−2, 2]³:
+    ``kind="coplanar"`` then sets their Z to 0 (the three points exactly in the plane Z = 0),
+    ``kind="right-angle"`` moves X_3 along X_1X_2 to make the angle at X_1 a right angle; the camera
+    looks at their centroid from a uniform random direction, at a distance uniform in [3, 10].
 
     Returns
     -------
