@@ -6,7 +6,7 @@ two lines give up to four solutions.
 
 import numpy as np
 
-from ._p3p_common import _dot
+from ._p3p_common import EPS, _dot
 
 
 def _lambda_twist(a2, b2, c2, p, q, r):
@@ -100,13 +100,27 @@ def _cubic_root(b, c, d, iterations=2):
         arg = np.clip(-Q / (2 * np.maximum(m**3, 1e-300)), -1, 1)
         three = 2 * m * np.cos(np.arccos(arg) / 3 - 4 * np.pi / 3)  # leftmost of the three
         g = np.where(disc > 0, one, three) - b / 3
+        f = ((g + b) * g + c) * g + d
         for _ in range(iterations):
-            f = ((g + b) * g + c) * g + d
             df = (3 * g + 2 * b) * g + c
             # damped where f' vanishes (a double root), and bounded: the start is already close
             limit = 1e-2 * (1 + np.abs(g))
-            g -= np.clip(f * df / (df * df + 1e-300), -limit, limit)
+            new = g - np.clip(f * df / (df * df + 1e-300), -limit, limit)
+            # rejected where it raises |f| above its rounding level: at a double root f and f' are rounding
+            # noise and the step is arbitrary (it moved a start exact to 7e-15 by 0.21 on
+            # (g + 40)² (g + 25)); at rounding level |f| does not tell better from worse: kept, as before
+            f_new = ((new + b) * new + c) * new + d
+            a_new = np.abs(f_new)
+            keep = (a_new <= np.abs(f)) | (a_new <= _horner_noise(new, b, c, d))  # False for NaN
+            g, f = np.where(keep, new, g), np.where(keep, f_new, f)
     return g
+
+
+def _horner_noise(g, b, c, d):
+    """The rounding level of f(g) = ((g + b) g + c) g + d in float64: 4ε (((|g| + |b|) |g| + |c|) |g| + |d|),
+    above Horner's error bound γ_5 Σ |coefficient| |g|^k, γ_5 ≈ 5u = 2.5ε (Higham 2002, §5.1)."""
+    ag = abs(g)  # abs, not np.abs: the scalar twin (_p3p_single._cubic_root) calls it with floats
+    return 4 * EPS * (((ag + abs(b)) * ag + abs(c)) * ag + abs(d))
 
 
 def _eig_known_zero(m00, m01, m02, m11, m12, m22):

@@ -214,7 +214,11 @@ def _poses_fast(world, y, tol, R, T, res, mask, code):
     rounding = _rounding_bound(dist, g, t)  # pose_residuals evaluates R X_i + t in float64 too
     bound += rounding
     with np.errstate(invalid="ignore"):
-        good = bound <= min(tol, 0.5)
+        # Only real positive distances are camera positions (Remark 9, Bondyfalat 2000 §2.1): the Newton
+        # step can take a λ that Lambda Twist gave at rounding level above 0 (the optical centre on a world
+        # point) to ≤ 0, and the rounding bound 20ε·size / min λ is then ≤ 0 and passes any tol. The
+        # retry (which requires λ > 0 after its polish) decides these candidates.
+        good = (bound <= min(tol, 0.5)) & (dist.min(axis=0) > 0)
         unverifiable = np.unique(inst[rounding > tol])
     if not good.all():
         retry = np.nonzero(~good & np.isfinite(dist).all(axis=0))[0]

@@ -16,7 +16,13 @@ import numpy as np
 
 from ._p3p_common import COLLINEAR, EPS, ILL_POSED, NO_MORE, NOT_FINITE, ROUNDING_FACTOR, UNVERIFIABLE, Poses
 from ._p3p_distances import _newton_increments
-from ._p3p_lambda_twist import _cubic_coefficients, _line_quadratic, _pencil_member, _shifted_adjugate
+from ._p3p_lambda_twist import (
+    _cubic_coefficients,
+    _horner_noise,
+    _line_quadratic,
+    _pencil_member,
+    _shifted_adjugate,
+)
 
 SQRT3_2 = 2 * math.sqrt(3.0)
 NAN = math.nan
@@ -70,6 +76,11 @@ def _solve(X, Y, tol):
         # one Newton step on (2.1), f from the Jacobian's products (as _p3p_distances._newton_step)
         dx1, dx2, dx3 = _newton_increments(l1, l2, l3, a2, b2, c2, p, q, r)
         l1, l2, l3 = l1 - dx1, l2 - dx2, l3 - dx3
+        if not (l1 > 0 and l2 > 0 and l3 > 0):
+            # a λ at rounding level above 0 (the optical centre on a world point) stepped to ≤ 0: not a
+            # camera position (Remark 9), and its rounding bound would be ≤ 0; the batch's retry decides,
+            # as _p3p_poses._poses_fast does
+            return None
         # the pose R = Y X⁻¹ and the bound of its violation: _p3p_poses._pose_and_bound
         c00, c01, c02 = l1 * u0, l1 * u1, l1 * u2
         c10, c11, c12 = l2 * v0, l2 * v1, l2 * v2
@@ -224,11 +235,16 @@ def _cubic_root(b, c, d, iterations=2):
         arg = _clip(-Q / (2 * _max(m**3, 1e-300)), -1, 1)
         g = 2 * m * math.cos(math.acos(arg) / 3 - 4 * math.pi / 3)
     g = g - b / 3
+    f = ((g + b) * g + c) * g + d
     for _ in range(iterations):
-        f = ((g + b) * g + c) * g + d
         df = (3 * g + 2 * b) * g + c
         limit = 1e-2 * (1 + abs(g))
-        g -= _clip(f * df / (df * df + 1e-300), -limit, limit)
+        new = g - _clip(f * df / (df * df + 1e-300), -limit, limit)
+        f_new = ((new + b) * new + c) * new + d
+        a_new = abs(f_new)
+        # rejected where it raises |f| above its rounding level (or f is NaN: np.where's False there)
+        if a_new <= abs(f) or a_new <= _horner_noise(new, b, c, d):
+            g, f = new, f_new
     return g
 
 

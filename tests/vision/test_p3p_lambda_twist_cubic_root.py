@@ -8,8 +8,9 @@ with an exact double root, whose roots SymPy gives exactly.
   leftmost root (the simple one) comes out exactly, not NaN.
 - A double root left of the simple root: f and f' are both rounding noise there, so the Newton quotient
   f f' / f'² is anything; each step is bounded by 1e-2 (1 + |g|), which keeps g next to the root.
-- (xfail, a bug reported to the lead) the same steps should not take an accurate start away from the double
-  root: today they move a start exact to 1e-14 by up to 0.5 %.
+- The same steps do not take an accurate start away from the double root: a step that raises |f| above its
+  rounding level is rejected (they moved a start exact to 1e-14 by up to 0.5 %: s25 V5); at a simple root a
+  step at rounding level is still taken, and polishes the last bits.
 """
 
 import numpy as np
@@ -82,13 +83,6 @@ def test_newton_steps_stay_bounded_at_a_double_root(solver, r, s):
     assert abs(solver(b, c, d) - r) <= 2.01e-2 * (1 + abs(r))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug (reported to the lead): at a double root f and f' are both rounding noise, the Newton "
-    "quotient f f'/(f'^2 + 1e-300) is arbitrary and the bounded steps move an exact start by up to "
-    "1e-2 (1 + |g|) each; fix: skip the step where |f| is already at its rounding level "
-    "(|f| <= 4 eps (((|g| + |b|) |g| + |c|) |g| + |d|)), in both _p3p_lambda_twist and _p3p_single",
-)
 @pytest.mark.parametrize("solver", SOLVERS)
 @pytest.mark.parametrize(("r", "s"), LEFT_DOUBLE)
 def test_newton_steps_keep_an_exact_start_at_a_double_root(solver, r, s):
@@ -96,3 +90,36 @@ def test_newton_steps_keep_an_exact_start_at_a_double_root(solver, r, s):
     assert abs(solver(b, c, d, iterations=0) - r) <= 1e-12 * (1 + abs(r))
     # a double root of a float cubic is defined to √eps relative: the polish must not lose more
     assert abs(solver(b, c, d) - r) <= 1e-7 * (1 + abs(r))
+
+
+def test_every_exact_start_at_an_integer_double_root_is_kept():
+    """(g − r)² (g − s) for every pair of integers −30 ≤ r < s ≤ 30 (coefficients exact in float64): where
+    the start is the double root to 1e-12 (724 of 1830), the two Newton steps keep it to √eps (they moved 245
+    of them by up to 0.5 %), batched and scalar alike."""
+    r, s = (k.ravel().astype(float) for k in np.meshgrid(np.arange(-30, 31), np.arange(-30, 31)))
+    r, s = r[r < s], s[r < s]
+    b, c, d = -(2 * r + s), r * r + 2 * r * s, -(r * r * s)  # (g − r)² (g − s) expanded
+    start = _p3p_lambda_twist._cubic_root(b, c, d, 0)
+    exact = np.abs(start - r) <= 1e-12 * (1 + np.abs(r))
+    assert exact.sum() >= 500
+    g = _p3p_lambda_twist._cubic_root(b, c, d)
+    assert np.all(np.abs(g - r)[exact] <= 1e-7 * (1 + np.abs(r[exact])))
+    assert [_p3p_single._cubic_root(*k) for k in zip(b, c, d, strict=True)] == g.tolist()
+
+
+# (g + 1)(g² + c) = g³ + g² + c g + c exactly for a float c: −1 is a simple root (leftmost for −1 < c < 0),
+# the start comes out one ulp below it. c = p1 / p3 of the tie instance TIE (a2, b2, c2, p, q, r) =
+# (90, 41, 49, 2/3, 2/3, 0) of test_p3p_single_bound_and_order, and −k / 150 for k = 8, 9, 11.
+SIMPLE_ONE_ULP_OFF = [-0.13279132791327913, -8 / 150, -9 / 150, -11 / 150]
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize("c", SIMPLE_ONE_ULP_OFF)
+def test_a_step_at_rounding_level_still_polishes_a_simple_root(solver, c):
+    """At a simple root the Newton step with f at its rounding level is accurate and is still taken: the
+    start −1 − 2⁻⁵² comes out −1 exactly (skipping every such step instead changed the last bits of about
+    half the cubics of generic P3P instances, and 30 poses in 10⁴ by more than 1e-12)."""
+    g = sp.Symbol("g")
+    assert sp.Poly(g**3 + g**2 + sp.Rational(c) * g + sp.Rational(c), g).eval(-1) == 0
+    assert solver(1.0, c, c, iterations=0) == np.nextafter(-1.0, -2.0)
+    assert solver(1.0, c, c) == -1.0

@@ -37,6 +37,7 @@ def test_the_single_bound_is_the_batched_bound(seed):
         assert np.array_equal(single.mask, batch.mask[k]), k
         mask = single.mask
         ours, theirs = single.residual[mask], batch.residual[k][mask]
+        assert (ours >= 0).all() and (theirs >= 0).all(), k  # a bound of a violation is never negative
         assert np.all(np.abs(ours - theirs) <= 1e-12 * np.abs(theirs)), k
         compared += int(mask.sum())
     assert compared >= 300
@@ -106,19 +107,43 @@ def test_single_equals_batched_on_the_tie_instance():
     assert (mask & (np.abs(Rs - np.eye(3)).max(axis=(1, 2)) < 1e-12) & (np.abs(ts).max(axis=1) < 1e-12)).any()
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug (reported to the lead, s25 V3): the root (0, 7, √41) of (2.1), optical centre at A, "
-    "passes Lambda Twist's λ > 0 filter at λ1 = 1e-15, the Newton step takes λ1 to ≤ 0, and the rounding "
-    "bound 20ε·size/min λ is then negative: the pose is accepted with residual −207.8 and "
-    "pose_residuals 1 (A not in front). Fix: reject a candidate whose distances after the Newton step are "
-    "not all > 0 (_p3p_poses._poses_fast before `good`, as _retry does; _p3p_single._solve likewise)",
-)
 @pytest.mark.parametrize("batched", [False, True])
 def test_a_pose_through_a_world_point_is_not_valid(batched):
+    """The root (0, 7, √41) of (2.1) (optical centre at A) comes out of Lambda Twist with λ1 = 1.2e-15 > 0;
+    the Newton step takes λ1 to ≤ 0 and the rounding bound 20ε·size / min λ with it (it was accepted with
+    residual −207.8, A not in front: s25 V3). Only real positive roots are camera positions (Remark 9):
+    of the roots (±(4, 9, −3), ±(0, 7, √41), ±(8, 9, 3), ±(0, 7, −√41)) only (8, 9, 3), the pose R = I,
+    t = 0, is one."""
     y = TIE_WORLD / np.linalg.norm(TIE_WORLD, axis=1, keepdims=True)
     out = p3p.poses(TIE_WORLD[None], y[None]) if batched else p3p.poses(TIE_WORLD, y)
     Rs, ts, mask = (v[0] for v in out) if batched else out
     residual = out.residual[0] if batched else out.residual
-    assert (residual[mask] >= 0).all()
+    assert (residual[mask] >= 0).all()  # a bound of a violation is never negative
     assert p3p.pose_residuals(Rs[mask], ts[mask], TIE_WORLD, y).max() <= 1e-9
+    assert mask.sum() == 1
+    assert np.abs(Rs[mask][0] - np.eye(3)).max() <= 1e-12 and np.abs(ts[mask][0]).max() <= 1e-12
+
+
+# More integer scenes seen from the origin (R = I, t = 0) where a candidate of Lambda Twist passes through a
+# world point and was accepted with a negative residual (12 of 50 000 random integer scenes in [−8, 8]³,
+# these four among them; the fix changes nothing else on those 50 000)
+THROUGH_A_POINT = [
+    [[-5.0, 2.0, 7.0], [-1.0, 3.0, 2.0], [-4.0, 2.0, 6.0]],
+    [[-3.0, 7.0, 6.0], [2.0, 5.0, 1.0], [-7.0, 2.0, 4.0]],
+    [[-2.0, -1.0, 3.0], [0.0, 0.0, 6.0], [4.0, -6.0, 3.0]],
+    [[2.0, -2.0, 5.0], [-2.0, 2.0, 4.0], [2.0, -8.0, 8.0]],
+]
+
+
+@pytest.mark.parametrize("batched", [False, True])
+@pytest.mark.parametrize("points", THROUGH_A_POINT)
+def test_no_pose_through_a_world_point_on_integer_scenes(points, batched):
+    world = np.array(points)
+    y = world / np.linalg.norm(world, axis=1, keepdims=True)
+    out = p3p.poses(world[None], y[None]) if batched else p3p.poses(world, y)
+    Rs, ts, mask = (v[0] for v in out) if batched else out
+    residual = out.residual[0] if batched else out.residual
+    assert (residual[mask] >= 0).all()
+    assert p3p.pose_residuals(Rs[mask], ts[mask], world, y).max() <= 1e-9
+    # the true pose is still found
+    assert ((np.abs(Rs - np.eye(3)).max(axis=(1, 2)) < 1e-12) & (np.abs(ts).max(axis=1) < 1e-12) & mask).any()
