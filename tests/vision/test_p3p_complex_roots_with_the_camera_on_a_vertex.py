@@ -3,13 +3,16 @@ has a zero coordinate: the optical centre P on a vertex of the triangle. P = B i
 (c, 0, a) exactly when β = ∠APC is the triangle's angle at B (b² = a² + c² − 2ac cos β, the law of
 cosines); P = C gives (b, a, 0) when γ = ∠ACB. The eigenvector of (M_{x1}ᵀ)² there reads
 (1, x2x3, x1x3, x1x2) with x2x3 = 0, so x_1 must come from the eigenvalue x_1² (f_0 = x_1), not from the
-ratio x1x2 · x1x3 / x2x3 = 0/0. P = A (x_1 = 0) is not recovered: the even eigenvector then gives only the
-product x2x3, and x2 = x1x2 / x1 is 0/0 (xfail below; reported for the lead)."""
+ratio x1x2 · x1x3 / x2x3 = 0/0. P = A (x_1 = 0): the even eigenvector then gives only the product x2x3, and
+x2 = x1x2 / x1 is 0/0; the route solves such instances again with two vertices swapped (its f_0 = x_1 is
+then PB or PC), or reads the odd block of f_0 = FORM·x where that order has a repeated eigenvalue. P near
+A (PA from 1e-4 to 1e-8 of the sides, either side of the switch) is found too, and so is its real positive
+root by distances(method="macaulay")."""
 
 import numpy as np
 import pytest
 
-from symnum.vision import p3p
+from symnum.vision import _p3p_macaulay, p3p
 
 
 def _camera_on(vertex, n=60, seed=0):
@@ -46,11 +49,40 @@ def test_complex_roots_include_the_camera_on_a_vertex(vertex):
     _assert_all_roots(vertex)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="P = A makes x_1 = 0: the even eigenvector (1, x2x3, 0, 0) determines x2x3 only and the eigen "
-    "route divides by x_1 (x2 = x1x2/x1 = 0/0); fix: read (x3, x2, x1) from the odd block "
-    "(M_{f0}ᵀ)[ODD, EVEN] w / f0(ζ) with f0 = FORM there",
-)
 def test_complex_roots_include_the_camera_on_A():
     _assert_all_roots("A")
+
+
+def test_complex_roots_include_the_camera_on_A_from_the_odd_block(monkeypatch):
+    """Every eigenvalue taken as repeated: the swapped orders give way to (x3, x2, x1) read from the odd
+    block (M_{f0}ᵀ)[ODD, EVEN] w / f_0(ζ), f_0 = FORM·x, which never divides by x_1."""
+    monkeypatch.setattr(_p3p_macaulay, "_close", lambda w: np.ones(len(w), dtype=bool))
+    _assert_all_roots("A")
+
+
+def _camera_near_a(delta, n=200, seed=1):
+    """n scenes with P at distance `delta` from A (sides ≈ 1), as (a, b, c, α, β, γ) and (PA, PB, PC)."""
+    rng = np.random.default_rng(seed)
+    A, B, C = rng.uniform(-1, 1, (3, n, 3))
+    u = rng.standard_normal((n, 3))
+    P = A + delta * u / np.linalg.norm(u, axis=-1, keepdims=True)
+    rays = [X - P for X in (A, B, C)]
+    dist = [np.linalg.norm(v, axis=-1) for v in rays]
+
+    def angle(i, j):
+        return np.arccos(np.clip((rays[i] * rays[j]).sum(-1) / (dist[i] * dist[j]), -1, 1))
+
+    sides = [np.linalg.norm(U - V, axis=-1) for U, V in ((B, C), (A, C), (A, B))]
+    return (*sides, angle(1, 2), angle(0, 2), angle(0, 1)), np.stack(dist, axis=-1)
+
+
+@pytest.mark.parametrize("delta", [1e-4, 1e-6, 1e-8])
+def test_complex_roots_find_the_camera_near_A(delta):
+    params, root = _camera_near_a(delta)
+    roots = p3p.complex_roots(*params)
+    err = np.abs(roots - root[:, None]).max(axis=-1).min(axis=-1) / np.abs(root).max(axis=-1)
+    assert err.max() <= 1e-10
+    x, mask = p3p.distances(*params, method="macaulay")
+    found = np.where(mask[..., None], x, np.inf)
+    err = np.abs(found - root[:, None]).max(axis=-1).min(axis=-1) / np.abs(root).max(axis=-1)
+    assert err.max() <= 1e-10
