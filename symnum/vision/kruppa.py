@@ -273,7 +273,8 @@ def solve_macaulay(system, nu=6):
     w = vh[-1]
     index = {e: k for k, e in enumerate(rows)}
     one = w[index[(0,) * 5]]
-    y = np.array([w[index[tuple(int(j == i) for j in range(5))]] for i in range(5)]) / one
+    with np.errstate(divide="ignore", invalid="ignore"):  # one = 0: a root at infinity, K not finite
+        y = np.array([w[index[tuple(int(j == i) for j in range(5))]] for i in range(5)]) / one
     res = float(np.sum(system.values(y) ** 2))
     return MacaulaySolution(system.to_K(y), null_dim, small[:8], mat.shape, res)
 
