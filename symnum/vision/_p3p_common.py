@@ -15,7 +15,7 @@ REASONS = (
     "",
     "no further real positive solution",
     "not finite",
-    "ill-posed: parallel rays or a side of length 0",
+    "ill-posed: parallel rays or a side of length <= 0",
     "collinear world points: the rotation about their line is free",
     "world points too far from their origin (|X| >> depth): float64 cannot check R X + t to tol;"
     " centre the world coordinates",

@@ -221,7 +221,7 @@ def distances(a, b, c, alpha, beta, gamma, *, method="fast", tol=1e-10):
 
     >>> out = distances(-150, 140, 170, *np.radians([30, 30, 45]))
     >>> bool(out.mask.any()), str(out.reason[0])
-    (False, 'ill-posed: parallel rays or a side of length 0')
+    (False, 'ill-posed: parallel rays or a side of length <= 0')
     """
     a2, b2, c2, p, q, r = _params(a, b, c, alpha, beta, gamma)
     shape = a2.shape
