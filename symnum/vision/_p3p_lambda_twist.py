@@ -97,7 +97,8 @@ def _cubic_root(b, c, d, iterations=2):
         u = np.cbrt(-Q / 2 - np.copysign(np.sqrt(np.maximum(disc, 0.0)), Q))  # no cancellation
         one = u - P / (3 * u)  # u = 0 only for a triple root (disc = 0: the other branch)
         m = np.sqrt(np.maximum(-P / 3, 0.0))
-        arg = np.clip(-Q / (2 * np.maximum(m**3, 1e-300)), -1, 1)
+        # m * m * m, not m**3: numpy's power and the C library's pow differ in the last bit on some CPUs
+        arg = np.clip(-Q / (2 * np.maximum(m * m * m, 1e-300)), -1, 1)
         three = 2 * m * np.cos(np.arccos(arg) / 3 - 4 * np.pi / 3)  # leftmost of the three
         g = np.where(disc > 0, one, three) - b / 3
         f = ((g + b) * g + c) * g + d

@@ -228,12 +228,14 @@ def _cubic_root(b, c, d, iterations=2):
     Q = (2 * b * b - 9 * c) * b / 27 + d
     disc = Q * Q / 4 + P * P * P / 27
     if disc > 0:
-        u = math.cbrt(-Q / 2 - math.copysign(_sqrt(_max(disc, 0.0)), Q))
+        # numpy's cbrt, arccos and cos on one float run the same loop as on the batched path's arrays;
+        # math's differ from them in the last bits where numpy vectorises them (AVX-512: SVML)
+        u = float(np.cbrt(-Q / 2 - math.copysign(_sqrt(_max(disc, 0.0)), Q)))
         g = u - P / (3 * u)
     else:
         m = _sqrt(_max(-P / 3, 0.0))
-        arg = _clip(-Q / (2 * _max(m**3, 1e-300)), -1, 1)
-        g = 2 * m * math.cos(math.acos(arg) / 3 - 4 * math.pi / 3)
+        arg = _clip(-Q / (2 * _max(m * m * m, 1e-300)), -1, 1)
+        g = 2 * m * float(np.cos(float(np.arccos(arg)) / 3 - 4 * math.pi / 3))
     g = g - b / 3
     f = ((g + b) * g + c) * g + d
     for _ in range(iterations):
