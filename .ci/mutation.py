@@ -35,6 +35,14 @@ so a rerun or a report finds the same sample; it is stored in mutants/sample.jso
     python .ci/mutation.py --report digital       # only rewrite the report from mutants/
     python .ci/mutation.py --summary              # only mutation-report/summary.md, from the groups' reports
     python .ci/mutation.py --files vision         # only list the files the groups mutate
+    python .ci/mutation.py --entries [--fix]      # hold the equivalence entries against today's mutants
+
+Entries. An entry names its mutant by mutmut's number within the function, which moves when a line above
+the mutated one changes. ``--entries`` generates the mutants of the current source (mutmut's generator, in
+this process, no test run) and sorts every entry of .ci/mutation-equivalent.toml into *current* (its line
+is its mutant's), *moved* (the same line is now another mutant of the same function; ``--fix`` renames the
+entry), *stale* (no mutant of the function makes that line: triage it again or delete it) and *gone* (no
+such function or module); it exits 1 unless every entry is current.
 """
 
 import json
@@ -45,6 +53,8 @@ import re
 import subprocess
 import sys
 import time
+import types
+from difflib import ndiff
 from pathlib import Path
 
 import tomllib
@@ -435,11 +445,15 @@ def main(argv):
             mode = flag[2:]
         elif flag == "--files":  # for .ci/run-mutation: the files the groups mutate, whatever the mode
             files = True
+        elif flag in ("--entries", "--fix"):
+            mode = "fix" if flag == "--fix" or mode == "fix" else "entries"
         else:
             raise SystemExit(
                 f"unknown option {flag}; known: --children N, --sample N, --rerun, --report, --summary,"
-                " --files"
+                " --files, --entries [--fix]"
             )
+    if mode in ("entries", "fix"):
+        return check_entries(fix=mode == "fix")
     groups = [] if mode == "summary" else names or list(GROUPS)
     unknown = sorted(set(groups) - set(GROUPS))
     if unknown:
@@ -453,6 +467,73 @@ def main(argv):
         else:
             run_group(g, children, rerun=mode == "rerun", sample=sample)
     write_summary()
+
+
+def function_bodies(path):
+    """{mutant name: its function's lines} and the original's, for every mutant mutmut makes of `path`."""
+    import mutmut.configuration
+    from mutmut.mutation.file_mutation import mutate_file_contents
+
+    # 3.8's generator reads only this setting: no [mutmut] section needed, the checkout is not touched
+    mutmut.configuration._config = types.SimpleNamespace(do_not_mutate_patterns=[])
+    made = mutate_file_contents(str(path), path.read_text())
+    lines = made.code.splitlines()
+    return {name: lines[span.start : span.end] for name, span in made.line_span_by_function_name.items()}
+
+
+def lines_changed(bodies, name):
+    """The lines the mutant `name` (a generated function's name) has instead of its original's."""
+    base = name.rpartition("__mutmut_")[0]  # x_f, or xǁClassǁf for a method
+    original, real = base + "__mutmut_orig", base.split("ǁ")[-1] if "ǁ" in base else base[2:]
+    # both under the function's own name, as mutmut's diff shows them
+    old, new = ([line.replace(n, real) for line in bodies[n]] for n in (original, name))
+    return [line[2:].strip() for line in ndiff(old, new) if line.startswith("+ ")]
+
+
+def sort_entries(entries):
+    """{entry: (state, new name or None)} for the entries of EQUIVALENT (see the module's docstring)."""
+    by_module = {}
+    for key in entries:
+        by_module.setdefault(key.rpartition(".x")[0], []).append(key)
+    out = {}
+    for module, keys in sorted(by_module.items()):
+        path = ROOT.joinpath(*module.split(".")).with_suffix(".py")
+        bodies = function_bodies(path) if path.exists() else {}
+        for key in keys:
+            name = key.rpartition(".")[2]
+            line = entries[key].get("mutated", "").strip()
+            twins = [n for n in bodies if n.rpartition("__mutmut_")[0] == name.rpartition("__mutmut_")[0]]
+            if name in bodies and line in lines_changed(bodies, name):
+                out[key] = ("current", None)
+            elif not twins:
+                out[key] = ("gone", None)
+            else:
+                found = [n for n in twins if not n.endswith("_orig") and line in lines_changed(bodies, n)]
+                out[key] = ("moved", f"{module}.{found[0]}") if len(found) == 1 else ("stale", None)
+    return out
+
+
+def check_entries(fix=False):
+    """Print the entries not current; with `fix`, rename the moved ones in EQUIVALENT. Exit status 1 unless
+    every entry is (or, fixed, has become) current."""
+    states = sort_entries(load_equivalent())
+    for key, (state, new) in sorted(states.items()):
+        if state != "current":
+            print(f"{state:8} {key}" + (f" -> {new}" if new else ""))
+    rename = {key: new for key, (state, new) in states.items() if state == "moved"}
+    if fix and rename:
+        names = [rename.get(key, key) for key in states]
+        if len(set(names)) < len(names):
+            raise SystemExit("two entries would get the same name: fix them by hand")
+        # one substitution for all: a renamed entry never meets a second rename
+        text = re.sub(
+            r'^\["([^"]+)"\]', lambda m: f'["{rename.get(m[1], m[1])}"]', EQUIVALENT.read_text(), flags=re.M
+        )
+        EQUIVALENT.write_text(text)
+    counts = {s: sum(v[0] == s for v in states.values()) for s in ("current", "moved", "stale", "gone")}
+    print(", ".join(f"{n} {s}" for s, n in counts.items()))
+    left = counts["stale"] + counts["gone"] + (0 if fix else counts["moved"])
+    raise SystemExit(1 if left else 0)
 
 
 def write_summary():
