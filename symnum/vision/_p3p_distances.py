@@ -13,6 +13,7 @@ from ._p3p_lambda_twist import _lambda_twist
 from ._p3p_macaulay import _macaulay
 
 POLISHED = 1e-13  # relative residual of (2.1) after which "fast" roots get no further Newton step
+LOST = 1e-10  # a "fast" candidate still above it (and above tol) after three Newton steps was lost
 
 # ---------------------------------------------------------------------------------------------------
 # Polish and checks, on the compressed list of candidate roots (one entry per candidate)
@@ -133,28 +134,19 @@ def _solve_flat(a2, b2, c2, p, q, r, method, tol, sort=True):
     defaults = (1.0, 1.0, 1.0, 0.5, 0.5, 0.5)
     vals = [np.where(ok, v, w) for v, w in zip((a2, b2, c2, p, q, r), defaults, strict=True)]
     if method == "fast":
-        lam = _lambda_twist(*vals)
-        flat = np.flatnonzero((np.isfinite(lam.sum(axis=0)) & ok).T)
-        inst, slot = flat >> 2, flat & 3
-        l1, l2, l3 = lam[:, slot, inst]
-        par = [v[inst] for v in vals]
-        # Lambda Twist's roots are already close: one Newton step, then two more only where the residual
-        # is not yet at rounding level (a residual just under `tol` can still fail the pose check)
-        l1, l2, l3, res = _polish(l1, l2, l3, *par, steps=1)
+        roots = _fast_roots(vals, ok)
+        # A candidate the polish cannot take to `tol` (or to LOST, for a stricter tol) is a root Lambda
+        # Twist lost (a double root: the camera on the danger cylinder, where the degenerate conic's two
+        # lines coincide): such an instance takes the Macaulay route's roots where that route verifies
+        # more of them (every root kept by either passes the same residual test).
         with np.errstate(invalid="ignore"):
-            again = np.nonzero(~(res <= POLISHED))[0]
-        if len(again):
-            sub = _polish(l1[again], l2[again], l3[again], *(v[again] for v in par), steps=2)
-            l1[again], l2[again], l3[again], res[again] = sub
+            lost = np.unique(roots[0][~(roots[4] <= max(tol, LOST))])
+        roots = _accepted(roots, tol)
+        if len(lost):
+            roots = _rescue(roots, lost, vals, ok, tol)
     else:
-        lam, mask = _macaulay(*vals)
-        inst, slot = np.nonzero(mask & ok[:, None])
-        lam = lam[inst, slot].real
-        par = [v[inst] for v in vals]
-        l1, l2, l3, res = _polish(lam[:, 0], lam[:, 1], lam[:, 2], *par, steps=3)
-    with np.errstate(invalid="ignore"):
-        keep = (res <= tol) & (l1 > 0) & (l2 > 0) & (l3 > 0)
-    inst, l1, l2, l3, res = inst[keep], l1[keep], l2[keep], l3[keep], res[keep]
+        roots = _accepted(_macaulay_roots(vals, ok), tol)
+    inst, l1, l2, l3, res = roots
     if not sort:  # poses: the order of the solutions is free; slots are the caller's (after its checks)
         return inst, None, l1, l2, l3, res, code
     # Sort by (instance, PA) and drop repeated copies of one root (a double root on two lines).
@@ -166,6 +158,51 @@ def _solve_flat(a2, b2, c2, p, q, r, method, tol, sort=True):
     first[1:] = ~(same & (inst[1:] == inst[:-1]))
     inst, l1, l2, l3, res = inst[first], l1[first], l2[first], l3[first], res[first]
     return inst, _slots(inst), l1, l2, l3, res, code
+
+
+def _fast_roots(vals, ok):
+    """Lambda Twist's candidates of the instances `ok`, polished: (inst, l1, l2, l3, res) per candidate."""
+    lam = _lambda_twist(*vals)
+    flat = np.flatnonzero((np.isfinite(lam.sum(axis=0)) & ok).T)
+    inst, slot = flat >> 2, flat & 3
+    l1, l2, l3 = lam[:, slot, inst]
+    par = [v[inst] for v in vals]
+    # Lambda Twist's roots are already close: one Newton step, then two more only where the residual
+    # is not yet at rounding level (a residual just under `tol` can still fail the pose check)
+    l1, l2, l3, res = _polish(l1, l2, l3, *par, steps=1)
+    with np.errstate(invalid="ignore"):
+        again = np.nonzero(~(res <= POLISHED))[0]
+    if len(again):
+        sub = _polish(l1[again], l2[again], l3[again], *(v[again] for v in par), steps=2)
+        l1[again], l2[again], l3[again], res[again] = sub
+    return inst, l1, l2, l3, res
+
+
+def _accepted(roots, tol):
+    """The roots (inst, l1, l2, l3, res) that are real positive with a residual <= tol."""
+    inst, l1, l2, l3, res = roots
+    with np.errstate(invalid="ignore"):
+        keep = (res <= tol) & (l1 > 0) & (l2 > 0) & (l3 > 0)
+    return inst[keep], l1[keep], l2[keep], l3[keep], res[keep]
+
+
+def _rescue(roots, lost, vals, ok, tol):
+    """`roots` (accepted, :func:`_accepted`) with those of each instance in `lost` replaced by the
+    Macaulay route's where it verifies more of them."""
+    other = _accepted(_macaulay_roots([v[lost] for v in vals], ok[lost]), tol)
+    other = (lost[other[0]], *other[1:])
+    better = [k for k in lost if np.sum(other[0] == k) > np.sum(roots[0] == k)]
+    drop, take = np.isin(roots[0], better), np.isin(other[0], better)
+    return tuple(np.concatenate([u[~drop], w[take]]) for u, w in zip(roots, other, strict=True))
+
+
+def _macaulay_roots(vals, ok):
+    """The Macaulay route's real eigen-solutions of the instances `ok`, polished: as :func:`_fast_roots`."""
+    lam, mask = _macaulay(*vals)
+    inst, slot = np.nonzero(mask & ok[:, None])
+    lam = lam[inst, slot].real
+    par = [v[inst] for v in vals]
+    return inst, *_polish(lam[:, 0], lam[:, 1], lam[:, 2], *par, steps=3)
 
 
 def _slots(inst):

@@ -152,12 +152,23 @@ def _quadratic_pair(b, c):
         return big, c / big
 
 
+# A discriminant of τ² + b τ + c below 0 by at most this much of b² + 4|c| is a double root that rounding
+# pushed off the real axis (the camera on the danger cylinder of A, B, C: a double root of (2.1)); it is
+# taken as 0, and the polish and the residual of (2.1) decide, as for any candidate. On 300 random scenes
+# with the camera on the cylinder the computed discriminant came within 1.5e-12 of 0 (relative): 1e-12
+# found 298 of their poses, 1e-11 all (tests/vision/test_p3p_danger_cylinder.py).
+DOUBLE_ROOT = 1e-11
+
+
 def _quadratic_roots(b, c):
-    """Real roots of τ² + b τ + c stacked on a new first axis (NaN where complex)."""
+    """Real roots of τ² + b τ + c stacked on a new first axis (NaN where complex; a double root at
+    rounding level, :data:`DOUBLE_ROOT`, is real)."""
     out = np.empty((2,) + np.shape(b))
     big = out[0]
     with np.errstate(all="ignore"):
-        np.sqrt(b * b - 4 * c, out=big)  # NaN when b² < 4c
+        disc = b * b - 4 * c
+        disc[(disc < 0) & (-disc <= DOUBLE_ROOT * (b * b + 4 * np.abs(c)))] = 0.0
+        np.sqrt(disc, out=big)  # NaN when b² < 4c
         np.copysign(big, b, out=big)
         big += b
         big *= -0.5  # the root of larger modulus: no cancellation

@@ -221,8 +221,14 @@ def _poses_fast(world, y, tol, R, T, res, mask, code):
         good = (bound <= min(tol, 0.5)) & (dist.min(axis=0) > 0)
         unverifiable = np.unique(inst[rounding > tol])
     if not good.all():
-        retry = np.nonzero(~good & np.isfinite(dist).all(axis=0))[0]
-        more = _retry(dist[:, retry], g[:, retry], inst[retry], tol)
+        retry = np.nonzero(~good)[0]
+        start = dist[:, retry]
+        # where the step is not finite (the Jacobian singular: an exact double root), the retry starts
+        # from Lambda Twist's candidate itself
+        step_failed = np.nonzero(~np.isfinite(start).all(axis=0))[0]
+        for i in range(3):
+            start[i, step_failed] = lam[i].reshape(-1)[flat[retry[step_failed]]]
+        more, lost = _retry(start, g[:, retry], inst[retry], tol)
         inst, rot, t, bound = inst[good], rot[:, good], t[:, good], bound[good]
         if len(more[0]):
             inst = np.concatenate([inst, more[0]])
@@ -231,12 +237,31 @@ def _poses_fast(world, y, tol, R, T, res, mask, code):
             rot = np.concatenate([rot, more[1]], axis=1)[:, order]
             t = np.concatenate([t, more[2]], axis=1)[:, order]
             bound = np.concatenate([bound, more[3]])[order]
+    else:
+        lost = inst[:0]
     pos = 4 * inst + _slots(inst)  # valid solutions first
     R.reshape(-1, 9)[pos] = rot.T
     T.reshape(-1, 3)[pos] = t.T
     res.reshape(-1)[pos] = bound
     mask.reshape(-1)[pos] = True
     code[unverifiable] = UNVERIFIABLE
+    if len(lost):
+        _solve_lost(world, y, tol, lost, R, T, res, mask, code)
+
+
+def _solve_lost(world, y, tol, lost, R, T, res, mask, code):
+    """The instances `lost` (one of their Lambda Twist candidates is a root the polish cannot take to
+    the residual test: a double root, the camera on the danger cylinder, where the closed form loses
+    it) solved again by the Macaulay route (:func:`_poses_chunk`); an instance takes that route's poses
+    where it verifies more of them."""
+    k = len(lost)
+    out = (np.full((k, 4, 3, 3), np.nan), np.full((k, 4, 3), np.nan), np.full((k, 4), np.nan))
+    m, c = np.zeros((k, 4), dtype=bool), np.empty(k, dtype=np.int8)
+    _poses_chunk(world[lost], y[lost], "macaulay", tol, *out, m, c)
+    better = m.sum(axis=1) > mask[lost].sum(axis=1)
+    lost = lost[better]
+    R[lost], T[lost], res[lost] = (v[better] for v in out)
+    mask[lost], code[lost] = m[better], c[better]
 
 
 def _pose_and_bound(dist, g):
@@ -312,10 +337,13 @@ def _dot_into(u, v, out):
 
 def _retry(dist, g, inst, tol):
     """The full polish for candidates that failed the quick check: three Newton steps kept where they
-    lower the residual, the (2.1) residual test, R with a polar step, and the exact constraint check."""
+    lower the residual, the (2.1) residual test, R with a polar step, and the exact constraint check.
+    Returns the accepted (inst, rot, t, violation) and the instances of the candidates that failed the
+    residual test (for :func:`_solve_lost`)."""
     l1, l2, l3, res = _polish(*dist, *g[_PAR], steps=3)
     with np.errstate(invalid="ignore"):
         keep = (res <= 1e-8) & (l1 > 0) & (l2 > 0) & (l3 > 0)
+        lost = np.unique(inst[~(res <= 1e-8)])
     g, inst = g[:, keep], inst[keep]
     d, x1 = g[_D].reshape(2, 3, -1), g[_X1]
     X = [tuple(x1), tuple(x1[i] - d[0, i] for i in range(3)), tuple(x1[i] - d[1, i] for i in range(3))]
@@ -325,7 +353,7 @@ def _retry(dist, g, inst, tol):
     with np.errstate(invalid="ignore"):
         good = viol <= tol
     rot = np.array([rot[i][j][good] for i in range(3) for j in range(3)])
-    return inst[good], rot, np.array([c[good] for c in t]), viol[good]
+    return (inst[good], rot, np.array([c[good] for c in t]), viol[good]), lost
 
 
 def _align(lam, X, Y):

@@ -17,6 +17,7 @@ import numpy as np
 from ._p3p_common import COLLINEAR, EPS, ILL_POSED, NO_MORE, NOT_FINITE, ROUNDING_FACTOR, UNVERIFIABLE, Poses
 from ._p3p_distances import _newton_increments
 from ._p3p_lambda_twist import (
+    DOUBLE_ROOT,
     _cubic_coefficients,
     _horner_noise,
     _line_quadratic,
@@ -194,7 +195,9 @@ def _lambda_twist(a2, b2, c2, p, q, r):
     lines = []
     for s in (slope, -slope):
         w0, w1, bb, cc = _line_quadratic(s, u, v, a12, a13, b12, b13)
-        disc = bb * bb - 4 * cc  # _quadratic_roots: NaN roots where complex
+        disc = bb * bb - 4 * cc  # _quadratic_roots: NaN roots where complex, 0 at DOUBLE_ROOT
+        if disc < 0 and -disc <= DOUBLE_ROOT * (bb * bb + 4 * abs(cc)):
+            disc = 0.0
         if disc >= 0:
             big = math.copysign(math.sqrt(disc), bb)
             big += bb
