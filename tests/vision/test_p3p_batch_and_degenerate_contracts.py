@@ -1,0 +1,75 @@
+"""Contracts of the P3P routes that no single-instance test sees: an instance's solutions do not depend on
+its neighbours in the batch, the single-instance path rejects nearly collinear points exactly as the
+batched one (the relative area test against the largest side, whichever it is), the representatives of
+complex_roots are the principal ones also where the route swaps two vertices (the camera near A), and the
+danger-cylinder scenes (a double root: candidates whose Newton step is not finite) run without a floating
+point warning."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+from symnum.vision import p3p
+
+
+def _angles_and_sides(world, y):
+    y = y / np.linalg.norm(y, axis=-1, keepdims=True)
+    pairs = ((1, 2), (0, 2), (0, 1))
+    sides = [np.linalg.norm(world[..., i, :] - world[..., j, :], axis=-1) for i, j in pairs]
+    angles = [np.arccos(np.clip(np.sum(y[..., i, :] * y[..., j, :], axis=-1), -1, 1)) for i, j in pairs]
+    return sides + angles
+
+
+@pytest.mark.parametrize("method", ["fast", "macaulay"])
+def test_an_instance_twice_in_a_batch_has_the_same_distances_both_times(method):
+    world, y, _, _ = p3p.random_instances(50, 4)
+    params = [np.repeat(v, 2) for v in _angles_and_sides(world, y)]  # each instance next to its copy
+    out = p3p.distances(*params, method=method)
+    assert out.mask.sum() >= 50
+    np.testing.assert_array_equal(out.mask[0::2], out.mask[1::2])
+    np.testing.assert_array_equal(out.x[0::2], out.x[1::2])
+
+
+# A, C = (0, 0, 0), (2, 0, 0) and B = (1, h, 0): b = |AC| = 2 is the longest side, |AB × AC|² = 4h². The
+# test 4h² > 1e-20 (max side²)² rejects h = 1e-10 (4e-20 <= 1.6e-19) and accepts h = 1e-9.
+@pytest.mark.parametrize(("h", "collinear"), [(1e-10, True), (1e-9, False)])
+def test_nearly_collinear_points_with_the_longest_side_ac_single_as_batched(h, collinear):
+    world = np.array([[0.0, 0, 0], [1, h, 0], [2, 0, 0]])
+    camera = np.array([0.3, -0.4, 5.0])
+    y = (world - camera) / np.linalg.norm(world - camera, axis=1, keepdims=True)
+    single, batched = p3p.poses(world, y), p3p.poses(world[None], y[None])
+    assert (single.reason[0] == p3p.REASONS[p3p.COLLINEAR]) == collinear
+    np.testing.assert_array_equal(single.reason, batched.reason[0])
+    np.testing.assert_array_equal(single.mask, batched.mask[0])
+
+
+def _camera_near_a(n=60, seed=1, offset=1e-6):
+    """(a, b, c, α, β, γ) of n scenes with P near A: the route swaps two vertices for them."""
+    rng = np.random.default_rng(seed)
+    b, c = rng.uniform(1, 3, (2, n))
+    alpha, beta, gamma = rng.uniform(0.3, 2.5, (3, n))
+    a = np.sqrt(b * b + c * c - 2 * b * c * np.cos(alpha)) * (1 + offset)
+    return a, b, c, alpha, beta, gamma
+
+
+def test_complex_roots_are_the_principal_representatives_also_with_the_camera_near_a():
+    """complex_roots' first 4 rows have x_1 = the principal √(x_1²) (Re x_1 > 0, or Re x_1 = 0 and
+    Im x_1 >= 0), the last 4 their negatives, where the route reads the roots in a swapped order."""
+    z = p3p.complex_roots(*_camera_near_a())
+    x1 = z[:, :4, 0]
+    principal = np.sqrt(x1 * x1)
+    assert np.all(np.abs(x1 - principal) <= 1e-9 * np.abs(x1) + 1e-300)
+    np.testing.assert_array_equal(z[:, 4:], -z[:, :4])
+
+
+def test_the_danger_cylinder_scenes_raise_no_floating_point_warning():
+    X = np.array([[0.0, 0, 1], [-100, 0, 1], [0, 1, 1]])  # the camera at the origin is on their cylinder
+    y = X / np.linalg.norm(X, axis=1, keepdims=True)
+    world = np.stack([X, X * 2, X + 1])
+    bearings = np.stack([y, y, (X + 1) / np.linalg.norm(X + 1, axis=1, keepdims=True)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for method in ("fast", "macaulay"):
+            p3p.poses(world, bearings, method=method)
+            p3p.distances(*_angles_and_sides(world, bearings), method=method)
