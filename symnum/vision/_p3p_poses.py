@@ -406,7 +406,8 @@ def _violation(rot, t, X, Y, behind_check=True):
 
 def pose_residuals(R, t, world_points, bearings):
     """Largest violation of the P3P constraints by a pose: |unit(R X_i + t) − y_i|, ‖RᵀR − I‖, det R − 1,
-    and a point behind the camera counts as a violation of 1.
+    and a point behind the camera counts as a violation of 1. The bearings may have any length (they are
+    normalised); exact entries (SymPy, Fraction) are read as floats.
 
     Examples
     --------

@@ -195,16 +195,7 @@ def _lambda_twist(a2, b2, c2, p, q, r):
     lines = []
     for s in (slope, -slope):
         w0, w1, bb, cc = _line_quadratic(s, u, v, a12, a13, b12, b13)
-        disc = bb * bb - 4 * cc  # _quadratic_roots: NaN roots where complex, 0 at DOUBLE_ROOT
-        if disc < 0 and -disc <= DOUBLE_ROOT * (bb * bb + 4 * abs(cc)):
-            disc = 0.0
-        if disc >= 0:
-            big = math.copysign(math.sqrt(disc), bb)
-            big += bb
-            big *= -0.5
-            lines.append((w0, w1, big, cc / big))
-        else:
-            lines.append((w0, w1, NAN, NAN))
+        lines.append((w0, w1, *_quadratic_roots(bb, cc)))
     out = []
     for root in (2, 3):
         for line in lines:
@@ -213,6 +204,20 @@ def _lambda_twist(a2, b2, c2, p, q, r):
             l3 = t * l2
             out.append((w0 * l2 + w1 * l3, l2, l3))
     return out
+
+
+def _quadratic_roots(b, c):
+    """_p3p_lambda_twist._quadratic_roots for one quadratic τ² + b τ + c: (larger, smaller modulus), NaN
+    where complex (a double root at rounding level, DOUBLE_ROOT, is real)."""
+    disc = b * b - 4 * c
+    if disc < 0 and -disc <= DOUBLE_ROOT * (b * b + 4 * abs(c)):
+        disc = 0.0
+    if not disc >= 0:
+        return NAN, NAN
+    big = math.copysign(math.sqrt(disc), b)
+    big += b
+    big *= -0.5
+    return big, (c / big if big else NAN)  # numpy's c / 0 is ±inf or NaN: either drops the candidate
 
 
 def _adjugate_column(e, m):

@@ -73,3 +73,31 @@ def test_the_danger_cylinder_scenes_raise_no_floating_point_warning():
         for method in ("fast", "macaulay"):
             p3p.poses(world, bearings, method=method)
             p3p.distances(*_angles_and_sides(world, bearings), method=method)
+
+
+def _rotated_scene():
+    """An exact pose (R a rotation with rational entries, t rational) and its float twin, points, bearings."""
+    import sympy as sp
+
+    X = np.array([[0.0, 0, 5], [1, 0, 6], [0, 1, 4]])
+    c, s = sp.Rational(3, 5), sp.Rational(4, 5)
+    R = sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    t = [sp.Rational(1, 3), sp.Integer(0), sp.Integer(2)]
+    Rf, tf = np.array(R.tolist(), dtype=float), np.array([float(v) for v in t])
+    y = X @ Rf.T + tf
+    return (
+        (np.array(R.tolist()), np.array(t, dtype=object)),
+        (Rf, tf),
+        X,
+        y / np.linalg.norm(y, axis=1)[:, None],
+    )
+
+
+def test_pose_residuals_reads_exact_poses_as_floats():
+    exact, floats, X, y = _rotated_scene()
+    assert p3p.pose_residuals(*exact, X, y) == p3p.pose_residuals(*floats, X, y) <= 1e-15
+
+
+def test_pose_residuals_normalises_the_bearings():
+    _, floats, X, y = _rotated_scene()
+    assert p3p.pose_residuals(*floats, X, 3 * y) == p3p.pose_residuals(*floats, X, y) <= 1e-15

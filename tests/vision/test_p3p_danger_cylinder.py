@@ -10,7 +10,7 @@ below (PoseLib's p3p on 227), now on all."""
 import numpy as np
 import pytest
 
-from symnum.vision import _p3p_lambda_twist, p3p
+from symnum.vision import _p3p_distances, _p3p_lambda_twist, _p3p_single, p3p
 
 # A, B, C with a right angle at A: the circumcircle of the triangle passes through A, and the camera at the
 # origin (identity pose) lies on the cylinder, over A
@@ -86,13 +86,37 @@ def test_every_random_pose_on_the_cylinder_is_found_and_single_calls_agree():
             np.testing.assert_allclose(s, b[k], rtol=0, atol=1e-6)
 
 
-def test_a_discriminant_at_rounding_level_is_a_double_root_and_a_larger_one_complex():
-    b = np.array([-0.02828, 3.0, 1.0])
-    scale = b * b + 4 * np.array([2e-4, 2.25, 0.25])
-    just_below = -0.5 * _p3p_lambda_twist.DOUBLE_ROOT * scale
-    c = (b * b - just_below) / 4  # b² − 4c = just_below < 0
+@pytest.mark.parametrize("factor", [0.95, 1.05])
+def test_the_double_root_threshold_on_both_paths(factor):
+    """τ² + b τ + c with b² − 4c = −factor · DOUBLE_ROOT · (b² + 4|c|): a double root just inside the
+    threshold, complex just outside; the scalar twin (_p3p_single) decides as the batched one."""
+    b = np.array([-0.02828, 3.0, 1.0, -7.5])
+    c0 = b * b / 4  # the exact double root's c (b² = 4c, so b² + 4|c| = 2b²)
+    c = c0 + factor * _p3p_lambda_twist.DOUBLE_ROOT * (2 * b * b) / 4
     tau = _p3p_lambda_twist._quadratic_roots(b, c)
-    np.testing.assert_allclose(tau[0], -b / 2, rtol=1e-15)
-    np.testing.assert_allclose(tau[1], -b / 2, rtol=1e-10)
-    far = (b * b + 1e-6 * scale) / 4  # a complex pair with |Im| / |Re| ≈ 5e-4
-    assert np.isnan(_p3p_lambda_twist._quadratic_roots(b, far)).all()
+    if factor < 1:
+        np.testing.assert_allclose(tau, np.broadcast_to(-b / 2, tau.shape), rtol=1e-9)
+    else:
+        assert np.isnan(tau).all()
+    scalar = np.array([_p3p_single._quadratic_roots(u, v) for u, v in zip(b, c, strict=True)]).T
+    np.testing.assert_array_equal(scalar, tau)
+
+
+def test_the_scalar_quadratic_is_the_batched_one():
+    rng = np.random.default_rng(2)
+    b, c = rng.normal(size=(2, 2000)) * rng.choice([1e-3, 1, 1e3], (2, 2000))
+    b[:500] = 2 * np.sqrt(np.abs(c[:500])) * np.sign(b[:500])  # near double roots
+    scalar = np.array([_p3p_single._quadratic_roots(u, v) for u, v in zip(b, c, strict=True)]).T
+    np.testing.assert_array_equal(scalar, _p3p_lambda_twist._quadratic_roots(b, c))
+
+
+def test_an_instance_takes_the_macaulay_roots_only_where_they_verify_more(monkeypatch):
+    """_p3p_distances._rescue: of the lost instances 0 and 1, 0 has two fast roots and one from the
+    Macaulay route (kept), 1 has one fast root and two from it (taken); instance 2 is not lost."""
+    fast = (np.array([0, 0, 1, 2]), *np.array([[1.0, 2, 3, 4]] * 3), np.zeros(4))
+    other = (np.array([0, 1, 1]), *np.array([[5.0, 6, 7]] * 3), np.zeros(3))  # instances of `lost`
+    monkeypatch.setattr(_p3p_distances, "_macaulay_roots", lambda vals, ok: other)
+    vals, ok = [np.ones(3)] * 6, np.ones(3, dtype=bool)
+    inst, l1, *_ = _p3p_distances._rescue(fast, np.array([0, 1]), vals, ok, 1e-10)
+    kept = sorted(zip(inst.tolist(), l1.tolist(), strict=True))
+    assert kept == [(0, 1.0), (0, 2.0), (1, 6.0), (1, 7.0), (2, 4.0)]
