@@ -179,6 +179,9 @@ def _eigen_route(kernel, a2, b2, c2, p, q, r, x1_from_eigenvalue, odd=None):
         good &= np.isfinite(t_odd).all(axis=(-2, -1))
     t = np.where(good[:, None, None], t, 0.0)
     w, v = np.linalg.eig(t)
+    # complex always: eig returns real arrays when every eigenvalue of the batch is real, and complex
+    # division of real values is not real division to the last bit, so an instance would depend on its batch
+    w, v = w.astype(complex), v.astype(complex)
     with np.errstate(all="ignore"):
         v = v / v[:, 0:1, :]  # normalise on the monomial 1
         if odd is not None:

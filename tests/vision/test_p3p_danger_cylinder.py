@@ -78,12 +78,21 @@ def test_every_random_pose_on_the_cylinder_is_found_and_single_calls_agree():
     batched = p3p.poses(world, y)
     for k in range(40):
         single = p3p.poses(world[k], y[k])
-        np.testing.assert_array_equal(single.mask, batched.mask[k])
-        # to the double root's own accuracy, not bit for bit: the instances the Macaulay route solves
-        # depend on the rest of their batch at rounding level (its eigenproblems' sub-batches), which a
-        # double root amplifies to ~1e-8
-        for s, b in zip(single[:2], batched[:2], strict=True):
-            np.testing.assert_allclose(s, b[k], rtol=0, atol=1e-6)
+        for s, b in zip(single[:3], batched[:3], strict=True):
+            np.testing.assert_array_equal(s, b[k])
+
+
+@pytest.mark.parametrize("method", ["fast", "macaulay"])
+def test_an_instance_does_not_depend_on_its_batch(method):
+    """Bit for bit, an instance solved alone or among others: np.linalg.eig returns real arrays where
+    every eigenvalue of the batch is real, and the Macaulay route's complex arithmetic on them differed
+    from real arithmetic in the last bits, which a double root amplified to 1e-8."""
+    world, y, _, _ = _on_cylinder(40, 0)
+    batched = p3p.poses(world, y, method=method)
+    for k in range(40):
+        alone = p3p.poses(world[k : k + 1], y[k : k + 1], method=method)
+        for s, b in zip(alone[:3], batched[:3], strict=True):
+            np.testing.assert_array_equal(s[0], b[k])
 
 
 @pytest.mark.parametrize("factor", [0.95, 1.05])
