@@ -81,7 +81,8 @@ def _polish(l1, l2, l3, a2, b2, c2, p, q, r, steps=3):
 def residuals(x, a, b, c, alpha, beta, gamma):
     """Relative residuals max_i |f_i(x)| / (side²) of system (2.1) (Bondyfalat 2000, (2.1)).
 
-    NaN for an instance with a negative side: it is ill-posed, as in :func:`distances`.
+    NaN for an instance with a side <= 0: it is ill-posed, as in :func:`distances` (a residual relative to a
+    zero side would be 0/0 or inf).
 
     Examples
     --------
@@ -91,8 +92,8 @@ def residuals(x, a, b, c, alpha, beta, gamma):
     True
     """
     a2, b2, c2, p, q, r = (v[..., None] for v in _params(a, b, c, alpha, beta, gamma))
-    # a negative side is ill-posed (as in distances): no residual, NaN as for a masked slot
-    a2, b2, c2 = (np.where(v < 0, np.nan, v) for v in (a2, b2, c2))
+    # a side <= 0 is ill-posed (as in distances): no residual, NaN as for a masked slot
+    a2, b2, c2 = (np.where(v <= 0, np.nan, v) for v in (a2, b2, c2))
     x = np.asarray(x)
     f1, f2, f3 = _equations(x[..., 0], x[..., 1], x[..., 2], a2, b2, c2, p, q, r)
     return np.maximum(np.maximum(np.abs(f1) / c2, np.abs(f2) / b2), np.abs(f3) / a2)

@@ -101,3 +101,47 @@ def test_pose_residuals_reads_exact_poses_as_floats():
 def test_pose_residuals_normalises_the_bearings():
     _, floats, X, y = _rotated_scene()
     assert p3p.pose_residuals(*floats, X, 3 * y) == p3p.pose_residuals(*floats, X, y) <= 1e-15
+
+
+@pytest.mark.parametrize("side", [0, 1, 2])
+def test_residuals_of_a_zero_side_are_nan_as_for_a_negative_one(side):
+    """A side <= 0 is ill-posed in distances; residuals says so with NaN, without a division warning."""
+    sides = [150.0, 140.0, 170.0]
+    sides[side] = 0.0
+    x = np.array([[100.0, 120.0, 90.0]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = p3p.residuals(x, *sides, *np.radians([40, 39, 45]))
+    assert np.isnan(res).all()
+    assert not p3p.distances(*sides, *np.radians([40, 39, 45])).mask.any()
+
+
+def test_generic_instances_rarely_take_the_camera_on_a_route(monkeypatch):
+    """The vertex swap of _p3p_macaulay._camera_on_a is for roots with x_1 ≈ 0: of 300 random scenes
+    (Lambda Twist's protocol) one has such a root (x_1² / |x2x3| = 1.9e-9); the others are solved by the
+    route with f_0 = x_1 itself, and the swap changes none of the real positive solutions."""
+    from symnum.vision import _p3p_macaulay
+
+    original, sizes = _p3p_macaulay._camera_on_a, []
+
+    def counted(lam, *args):
+        sizes.append(len(lam))
+        return original(lam, *args)
+
+    world, y, _, _ = p3p.random_instances(300, 12)
+    monkeypatch.setattr(_p3p_macaulay, "_camera_on_a", counted)
+    out = p3p.distances(*_angles_and_sides(world, y), method="macaulay")
+    assert sum(sizes) <= 3
+    np.testing.assert_array_equal(
+        out.mask.sum(axis=-1), p3p.distances(*_angles_and_sides(world, y)).mask.sum(axis=-1)
+    )
+
+
+def test_a_triple_root_cubic_single_as_batched():
+    """(g + 1)³ = g³ + 3g² + 3g + 1: P = Q = 0, the trigonometric branch with m = √0 = 0; both paths give
+    −1 (the scalar one must take √0 as 0, not NaN)."""
+    from symnum.vision import _p3p_lambda_twist, _p3p_single
+
+    batched = _p3p_lambda_twist._cubic_root(np.array([3.0]), np.array([3.0]), np.array([1.0]))
+    assert batched[0] == -1.0
+    assert _p3p_single._cubic_root(3.0, 3.0, 1.0) == batched[0]
