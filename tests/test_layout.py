@@ -14,6 +14,7 @@ import symnum
 PACKAGE = Path(symnum.__file__).parent
 MAX_LINES = 700
 
+
 def modules(package=PACKAGE, prefix="symnum"):
     """``{dotted name: path}`` of every module under `package`."""
     out = {}
