@@ -141,12 +141,7 @@ def h_function(a, b, c, alpha, beta, gamma):
     >>> bool(h < 0), bool(full > 0)
     (True, True)
     """
-    params = _regionnement_params(a, b, c, alpha, beta, gamma)
-    shape = params[0].shape  # all six broadcast: a batch over b, c or gamma alone is a batch too
-    a2, b2, c2, p, q, r = (v.reshape(-1) for v in params)
-    lam, _ = _macaulay(a2, b2, c2, p, q, r)
-    par = [v[:, None] for v in (a2, b2, c2, p, q, r)]
-    lam = np.stack(_polish(lam[..., 0], lam[..., 1], lam[..., 2], *par)[:3], axis=-1)
+    shape, lam = _polished_roots(a, b, c, alpha, beta, gamma)
     al, be, ga = (np.broadcast_to(v, shape).reshape(-1)[:, None] for v in (alpha, beta, gamma))
     dj = jacobian_det(lam, al, be, ga)
     h = np.prod(dj, axis=-1)
@@ -223,13 +218,18 @@ def complex_roots(a, b, c, alpha, beta, gamma):
     >>> np.round(np.abs(z.imag), 4).tolist()
     [92.8856, 53.8465, 11.4718]
     """
-    a2, b2, c2, p, q, r = _regionnement_params(a, b, c, alpha, beta, gamma)
-    shape = a2.shape
-    flat = [v.reshape(-1) for v in (a2, b2, c2, p, q, r)]
+    shape, lam = _polished_roots(a, b, c, alpha, beta, gamma)
+    return np.concatenate([lam, -lam], axis=1).reshape(shape + (8, 3))
+
+
+def _polished_roots(a, b, c, alpha, beta, gamma):
+    """The batch shape of the six parameters (all broadcast: a batch over b, c or γ alone is a batch too)
+    and the Macaulay route's 4 representatives (N, 4, 3), unmasked, with three Newton steps."""
+    params = _regionnement_params(a, b, c, alpha, beta, gamma)
+    flat = [v.reshape(-1) for v in params]
     lam, _ = _macaulay(*flat)
     par = [v[:, None] for v in flat]
-    lam = np.stack(_polish(lam[..., 0], lam[..., 1], lam[..., 2], *par)[:3], axis=-1)
-    return np.concatenate([lam, -lam], axis=1).reshape(shape + (8, 3))
+    return params[0].shape, np.stack(_polish(lam[..., 0], lam[..., 1], lam[..., 2], *par)[:3], axis=-1)
 
 
 def count_grid(a, b, c, gamma, alphas, betas, *, method="fast"):
