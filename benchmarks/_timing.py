@@ -4,11 +4,12 @@ import statistics
 import time
 
 
-def median_time(func, repeat):
-    """Median wall time in seconds of ``repeat`` calls of ``func()`` (medians resist a noisy machine)."""
+def median_time(func, repeat, clock=time.perf_counter):
+    """Median time in seconds of ``repeat`` calls of ``func()`` (medians resist a noisy machine): wall
+    time, or CPU time with ``clock=time.process_time``."""
     runs = []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = clock()
         func()
-        runs.append(time.perf_counter() - start)
+        runs.append(clock() - start)
     return statistics.median(runs)

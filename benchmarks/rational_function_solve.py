@@ -11,10 +11,10 @@ ZZ(u, v), both solutions checked equal. Printed: the median CPU time of each sid
 
 import argparse
 import random
-import statistics
 import time
 
 import sympy
+from _timing import median_time  # benchmarks/ is on sys.path when a script runs
 from sympy.polys.matrices import DomainMatrix
 
 from symnum.polys.ring import PolyRing
@@ -27,15 +27,6 @@ def random_entry(rng, fraction):
     poly = sum(rng.randint(-3, 3) * m for m in monomials)
     den = sum(rng.randint(-2, 2) * m for m in monomials) if fraction else 1
     return poly / den if den != 0 else poly
-
-
-def cpu_median(func, repeat):
-    runs = []
-    for _ in range(repeat):
-        start = time.process_time()
-        func()
-        runs.append(time.process_time() - start)
-    return statistics.median(runs)
 
 
 def main():
@@ -51,7 +42,7 @@ def main():
         b = sympy.Matrix([[random_entry(rng, False)] for _ in range(n)])
         ka, kb = K.matrix(a.tolist()), K.matrix(b.tolist())
         da, db = (m.to_field() for m in DomainMatrix.from_Matrix(a).unify(DomainMatrix.from_Matrix(b)))
-        ours = cpu_median(lambda ka=ka, kb=kb: K.solve(ka, kb), args.repeat)
+        ours = median_time(lambda ka=ka, kb=kb: K.solve(ka, kb), args.repeat, clock=time.process_time)
         start = time.process_time()
         expected = da.lu_solve(db)
         theirs = time.process_time() - start
